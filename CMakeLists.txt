@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+project(turf VERSION 0.1.0 LANGUAGES CXX)
+
+# turf: a Bullet + OSMesa sandbox for humanoid obstacle avoidance (see README.md).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TURF_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TURF_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(TURF_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+# Warnings on for our own targets only (third-party headers are SYSTEM includes).
+add_library(turf_warnings INTERFACE)
+target_compile_options(turf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Bullet REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(ompl REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Threads REQUIRED)
+
+# Dependencies point down: hal <- perception <- planning <- agents; hal <- world; scenarios on top.
+add_subdirectory(hal)
+add_subdirectory(perception)
+add_subdirectory(planning)
+add_subdirectory(agents)
+add_subdirectory(world)
+add_subdirectory(scenarios)
+
+if(TURF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TURF_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,13 @@
+# turf_hal: the robot's contract (SI types, Robot interface, robot model, kinematics).
+add_library(turf_hal
+  src/robot_model.cpp
+  src/kinematics.cpp
+  src/yuyv.cpp
+)
+target_include_directories(turf_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(turf_hal PUBLIC Eigen3::Eigen PRIVATE turf_warnings)
+
+# hal/dynamixel: the serial servo backend (Dynamixel protocol 1.0/2.0), when present.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dynamixel/CMakeLists.txt)
+  add_subdirectory(dynamixel)
+endif()

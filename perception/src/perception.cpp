@@ -1,0 +1,2 @@
+// Placeholder translation unit until the perception stages land.
+namespace turf::perception {}

@@ -1,0 +1,104 @@
+// The simulated world: Bullet for bodies and contacts, OSMesa for head cameras.
+// Kinematic fidelity: each step the servos move toward their targets under a speed limit,
+// the body is posed by forward kinematics from the joint positions and the stance foot stays
+// planted, so a robot moves only because its legs moved.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "turf/hal/kinematics.hpp"
+#include "turf/hal/robot.hpp"
+#include "turf/world/world_spec.hpp"
+
+namespace turf::world {
+
+/// Label of a pixel in a ground-truth label render.
+enum class TruthLabel : std::uint8_t {
+  Unknown = 0,  ///< background / sky
+  Field = 1,    ///< green carpet
+  Line = 2,     ///< white field lines and soccer goals
+  Ball = 3,     ///< the ball
+  Obstacle = 4, ///< obstacle posts
+  Goalpost = 5, ///< slalom goalposts
+  Robot = 6,    ///< any humanoid body
+};
+
+/// RGB image, 3 bytes per pixel, row-major, top row first.
+struct RgbImage {
+  int width = 0;                    ///< columns
+  int height = 0;                   ///< rows
+  std::vector<std::uint8_t> rgb;    ///< width * height * 3 bytes
+};
+
+/// Image of TruthLabel values, row-major, top row first.
+struct TruthImage {
+  int width = 0;                    ///< columns
+  int height = 0;                   ///< rows
+  std::vector<TruthLabel> labels;   ///< width * height labels
+};
+
+/// What two bodies touched.
+enum class ContactKind : std::uint8_t { RobotPost, RobotGoalpost, RobotRobot, RobotBall, BallPost };
+
+/// A contact that began during a step.
+struct ContactEvent {
+  double time_s = 0.0;       ///< simulation time of the step it began in
+  ContactKind kind;          ///< what touched
+  int robot = -1;            ///< robot index (first robot for RobotRobot)
+  int other = -1;            ///< post index, second robot index, or -1 for the ball
+  Eigen::Vector3d point_m;   ///< contact point in the scenario frame
+};
+
+/// Ground truth of one robot.
+struct RobotTruth {
+  hal::Pose2 base;                       ///< torso projected on the ground, heading of torso x
+  hal::Pose3 torso = hal::Pose3::Identity();  ///< full torso pose in the scenario frame
+  hal::Pose3 camera = hal::Pose3::Identity(); ///< camera pose in the scenario frame
+  bool fallen = false;                   ///< torso tilt beyond 60 deg or torso below 0.12 m
+};
+
+/// A whole simulated world. Not thread-safe; many worlds may live in one process.
+class World {
+ public:
+  /// Builds a world from a spec; all randomness derives from `seed`.
+  World(const WorldSpec& spec, std::uint64_t seed);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Number of humanoids.
+  int robotCount() const;
+  /// The simulated hal::Robot of humanoid `i` (owned by the world).
+  hal::Robot& robot(int i);
+  /// Advances one control tick: servos, kinematic posing, Bullet step, contacts, and the
+  /// head cameras whose frame is due (all cameras of a tick rendered together).
+  void step();
+  /// Simulation time in s.
+  double time() const;
+  /// Ground truth of humanoid `i`.
+  RobotTruth truth(int i) const;
+  /// Ball centre in the scenario frame.
+  Eigen::Vector3d ballPosition() const;
+  /// Contacts that began during the last step.
+  const std::vector<ContactEvent>& newContacts() const;
+  /// Smallest horizontal distance between humanoid `i`'s footprint and any obstacle post
+  /// surface (goalposts excluded), in m; negative when overlapping.
+  double clearanceToPosts(int i) const;
+  /// Renders humanoid `i`'s head camera now as RGB (for saving frames; not the HAL path).
+  RgbImage renderCamera(int i);
+  /// Renders humanoid `i`'s head camera as ground-truth labels (flat colours, same geometry).
+  TruthImage renderTruth(int i);
+  /// Renderer name reported by OpenGL (expected: "llvmpipe ...").
+  std::string rendererName() const;
+  /// The spec this world was built from.
+  const WorldSpec& spec() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace turf::world
