@@ -12,3 +12,10 @@ if(TARGET turf_hal_dynamixel)
   target_link_libraries(turf PRIVATE turf_hal_dynamixel)
 endif()
 set_target_properties(turf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The default scenario is compiled in, so `turf run` works from any directory.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/slalom.yaml TURF_SLALOM_YAML)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/embedded_scenario.cpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenario.cpp @ONLY)
+target_sources(turf_scenarios PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenario.cpp)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slalom.yaml)

@@ -1,0 +1,80 @@
+// The agent: one tick reads the HAL, decides, and writes the HAL. It sees only hal::Robot,
+// never the world; the goal is given in the frame of its start pose (the task, not truth).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "turf/agents/head_control.hpp"
+#include "turf/agents/walk_engine.hpp"
+#include "turf/hal/robot.hpp"
+#include "turf/planning/planner.hpp"
+
+namespace turf::agents {
+
+/// Where the agent's heading estimate comes from.
+enum class YawSource { Imu, Walk };
+
+/// Everything an agent is configured with.
+struct AgentConfig {
+  hal::RobotModel model = hal::darwinOpModel();  ///< the robot it runs on
+  WalkParams walk;                               ///< walk engine
+  HeadParams head;                               ///< head behaviour
+  planning::MotionLimits limits;                 ///< planner speed limits
+  std::string planner = "go_to_goal";            ///< planner registry name
+  Eigen::Vector2d goal_in_start{3.0, 0.0};       ///< goal in the start-pose frame, m
+  YawSource yaw_source = YawSource::Imu;         ///< odometry heading from the IMU (seed) or walk
+};
+
+/// What the agent exposes for logs and the monitor (its own beliefs, not ground truth).
+struct AgentTelemetry {
+  double time_s = 0.0;                              ///< robot time of the last tick
+  hal::Pose2 odometry;                              ///< believed pose in the start frame
+  planning::VelocityCommand command;                ///< last planner output
+  planning::PlanStatus plan_status = planning::PlanStatus::Ok;  ///< last planner status
+  long ticks = 0;                                   ///< ticks run
+  long frames = 0;                                  ///< camera frames received
+  long steps = 0;                                   ///< walk steps taken
+  long ik_failures = 0;                             ///< ticks with an unreachable foot target
+  bool goal_reached = false;                        ///< planner said the goal is reached
+};
+
+/// An agent driving one robot. Not thread-safe; many agents may live in one process.
+class Agent {
+ public:
+  /// An agent for `robot` (not owned; must outlive the agent).
+  Agent(const AgentConfig& config, hal::Robot& robot);
+  ~Agent();
+
+  /// Activates the robot. Must succeed before tick().
+  hal::Status start();
+  /// One control tick: read sensors, update odometry and vision, plan, walk, write targets.
+  hal::Status tick();
+  /// Deactivates the robot.
+  void stop();
+
+  /// Current beliefs.
+  const AgentTelemetry& telemetry() const { return telemetry_; }
+  /// The latest camera frame received, if any.
+  const std::optional<hal::CameraFrame>& lastFrame() const { return last_frame_; }
+  /// Configuration in use.
+  const AgentConfig& config() const { return config_; }
+
+ private:
+  void updateOdometry(const hal::Sensors& sensors, double dt_s);
+  hal::Commands composeCommands(const WalkOutput& legs, double time_s) const;
+
+  AgentConfig config_;
+  hal::Robot& robot_;
+  WalkEngine walk_;
+  HeadControl head_;
+  std::unique_ptr<planning::Planner> planner_;
+  AgentTelemetry telemetry_;
+  std::optional<hal::CameraFrame> last_frame_;
+  std::optional<double> last_time_s_;
+  std::optional<double> imu_yaw_at_start_;
+  hal::Pose2 last_walk_odometry_;
+};
+
+}  // namespace turf::agents

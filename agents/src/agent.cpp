@@ -1,0 +1,99 @@
+// Agent tick (architecture.md, "Data flow of one agent tick"): read -> odometry -> vision ->
+// plan -> walk -> write. Control at the robot's read rate (100 Hz in simulation); vision
+// runs whenever the robot delivers a camera frame (30 Hz).
+#include "turf/agents/agent.hpp"
+
+#include <algorithm>
+
+namespace turf::agents {
+namespace {
+
+/// Resting arm posture: arms slightly out and bent so they clear the torso.
+void setArms(hal::Commands& c) {
+  using J = hal::JointId;
+  c.joints[hal::index(J::LShoulderRoll)].position_rad = 0.25;
+  c.joints[hal::index(J::RShoulderRoll)].position_rad = -0.25;
+  c.joints[hal::index(J::LElbow)].position_rad = -0.5;
+  c.joints[hal::index(J::RElbow)].position_rad = -0.5;
+}
+
+}  // namespace
+
+Agent::Agent(const AgentConfig& config, hal::Robot& robot)
+    : config_(config),
+      robot_(robot),
+      walk_(config.model.body, config.walk),
+      head_(config.head),
+      planner_(planning::makePlanner(config.planner, config.limits)) {}
+
+Agent::~Agent() = default;
+
+hal::Status Agent::start() { return robot_.activate(); }
+
+void Agent::stop() { robot_.deactivate(); }
+
+void Agent::updateOdometry(const hal::Sensors& sensors, double dt_s) {
+  // Translation from the walk, expressed in the walk's previous heading; heading from the IMU
+  // when configured (as the seed did), else from the walk.
+  const hal::Pose2 walk_now = walk_.odometry();
+  const hal::Pose2 delta = last_walk_odometry_.inverse() * walk_now;
+  last_walk_odometry_ = walk_now;
+  hal::Pose2& odom = telemetry_.odometry;
+  odom = odom * delta;
+  if (config_.yaw_source == YawSource::Imu && sensors.imu.valid) {
+    if (!imu_yaw_at_start_) imu_yaw_at_start_ = sensors.imu.yaw_rad;
+    odom.heading_rad = hal::wrapAngle(sensors.imu.yaw_rad - *imu_yaw_at_start_);
+  }
+  (void)dt_s;
+}
+
+hal::Commands Agent::composeCommands(const WalkOutput& legs, double time_s) const {
+  hal::Commands c;
+  c.time_s = time_s;
+  std::array<double, hal::kJointCount> q{};
+  hal::Kinematics::legToJoints(hal::Side::Left, legs.left, q);
+  hal::Kinematics::legToJoints(hal::Side::Right, legs.right, q);
+  const HeadTarget head = head_.update(time_s);
+  q[hal::index(hal::JointId::HeadPan)] = head.pan_rad;
+  q[hal::index(hal::JointId::HeadTilt)] = head.tilt_rad;
+  for (int i = 0; i < hal::kJointCount; ++i) c.joints[i].position_rad = q[i];
+  setArms(c);
+  for (int i = 0; i < hal::kJointCount; ++i) {
+    auto& j = c.joints[i];
+    j.position_rad = config_.model.clampToLimits(static_cast<hal::JointId>(i), j.position_rad);
+  }
+  return c;
+}
+
+hal::Status Agent::tick() {
+  const hal::Sensors sensors = robot_.read();
+  const double dt_s =
+      last_time_s_ ? std::clamp(sensors.time_s - *last_time_s_, 0.0, 0.05) : 0.0;
+  last_time_s_ = sensors.time_s;
+  telemetry_.time_s = sensors.time_s;
+  ++telemetry_.ticks;
+
+  if (sensors.camera) {
+    last_frame_ = sensors.camera;
+    ++telemetry_.frames;
+  }
+
+  planning::PlanRequest request;
+  request.robot_in_odom = telemetry_.odometry;
+  request.goal_in_odom = config_.goal_in_start;
+  request.time_s = sensors.time_s;
+  const planning::PlanResult plan = planner_->plan(request);
+  telemetry_.plan_status = plan.status;
+  telemetry_.goal_reached = plan.status == planning::PlanStatus::GoalReached;
+  telemetry_.command = telemetry_.goal_reached ? planning::VelocityCommand{} : plan.command;
+  walk_.setVelocity(telemetry_.command.vx_m_s, telemetry_.command.vy_m_s,
+                    telemetry_.command.omega_rad_s);
+
+  const WalkOutput legs = walk_.update(dt_s);
+  if (!legs.ik_ok) ++telemetry_.ik_failures;
+  telemetry_.steps = walk_.stepCount();
+  updateOdometry(sensors, dt_s);
+  return robot_.write(composeCommands(legs, sensors.time_s));
+}
+
+}  // namespace turf::agents

@@ -1,2 +1,0 @@
-// Placeholder translation unit until the perception stages land.
-namespace turf::perception {}

@@ -1,0 +1,66 @@
+// `turf run [SCENARIO] --start S --seed N --out DIR`: one headless episode, one result line.
+#include <cstdio>
+#include <string>
+
+#include "commands.hpp"
+#include "turf/scenarios/episode.hpp"
+
+namespace turf::cli {
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string start;
+  std::uint64_t seed = 1;
+  std::string out;
+  std::string planner;
+  double duration_s = 0.0;
+  double frames_every_s = 0.0;
+  bool save_frames = false;
+};
+
+void run(const RunArgs& a) {
+  const scenarios::Scenario s =
+      a.scenario.empty() ? scenarios::defaultScenario() : scenarios::loadScenario(a.scenario);
+  scenarios::EpisodeOptions o;
+  o.start = a.start;
+  o.seed = a.seed;
+  if (!a.planner.empty()) o.planner = a.planner;
+  if (a.duration_s > 0) o.duration_s = a.duration_s;
+  if (a.save_frames) o.frame_interval_s = a.frames_every_s > 0 ? a.frames_every_s : 1.0;
+  const scenarios::EpisodeResult r = scenarios::runEpisode(s, o);
+  std::printf("%s\n", scenarios::resultLine(r).c_str());
+  std::fprintf(stderr, "turf: %.2f s simulated in %.2f s wall (real-time factor %.1f), %ld frames\n",
+               r.sim_time_s, r.wall_time_s, r.sim_time_s / std::max(1e-9, r.wall_time_s),
+               r.camera_frames);
+  if (!a.out.empty()) {
+    scenarios::writeEpisodeOutputs(s, r, a.out);
+    std::fprintf(stderr, "turf: wrote %s/{pose_log.csv,path.png,result.json%s}\n", a.out.c_str(),
+                 r.frames.empty() ? "" : ",frames/");
+  }
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run one episode headless and print: outcome, time to goal, path length, minimum "
+             "clearance, contacts.\nExample: turf run scenarios/slalom.yaml --start center "
+             "--seed 1 --out out/run1");
+  cmd->add_option("scenario", args->scenario,
+                  "Scenario file (YAML). Default: the embedded slalom scenario");
+  cmd->add_option("--start", args->start, "Named start of the scenario (slalom: center, left, right)");
+  cmd->add_option("--seed", args->seed, "Episode seed; same scenario + seed = same episode")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Directory for pose_log.csv, path.png, result.json, frames/");
+  cmd->add_option("--planner", args->planner, "Planner by name (overrides the scenario's)");
+  cmd->add_option("--duration", args->duration_s, "Timeout in simulated seconds (overrides)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--frames", args->save_frames, "Save camera frames as PNG into DIR/frames/");
+  cmd->add_option("--frames-every", args->frames_every_s, "Seconds between saved frames (default 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace turf::cli

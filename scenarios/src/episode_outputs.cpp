@@ -1,0 +1,165 @@
+// Episode outputs: the 8 Hz pose log (CSV), a path plot over the layout in the style of the
+// paper's Figs. 11-13 (PNG, drawn with OpenCV), result.json, and kept camera frames (PNG).
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "turf/hal/yuyv.hpp"
+#include "turf/scenarios/episode.hpp"
+
+namespace turf::scenarios {
+namespace {
+
+/// Maps scenario metres to plot pixels (x right, y up).
+struct PlotFrame {
+  double min_x, max_y, px_per_m;
+  int margin_px;
+  cv::Point toPx(double x, double y) const {
+    return {margin_px + static_cast<int>(std::lround((x - min_x) * px_per_m)),
+            margin_px + static_cast<int>(std::lround((max_y - y) * px_per_m))};
+  }
+};
+
+void writePoseLog(const EpisodeResult& r, const std::filesystem::path& file) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+  out << "t_s,x_m,y_m,heading_rad,odom_x_m,odom_y_m,odom_heading_rad\n";
+  char line[256];
+  for (const PoseSample& p : r.poses) {
+    std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", p.t_s, p.truth.x_m,
+                  p.truth.y_m, p.truth.heading_rad, p.odometry.x_m, p.odometry.y_m,
+                  p.odometry.heading_rad);
+    out << line;
+  }
+}
+
+void drawAxes(cv::Mat& img, const PlotFrame& f, double min_x, double max_x, double min_y,
+              double max_y) {
+  const cv::Scalar grid(225, 225, 225), text(60, 60, 60);
+  for (double x = std::ceil(min_x * 2) / 2; x <= max_x + 1e-9; x += 0.5) {
+    cv::line(img, f.toPx(x, min_y), f.toPx(x, max_y), grid, 1);
+    char label[16];
+    std::snprintf(label, sizeof label, "%.1f", x);
+    cv::putText(img, label, f.toPx(x, min_y) + cv::Point(-12, 18), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                text, 1, cv::LINE_AA);
+  }
+  for (double y = std::ceil(min_y * 2) / 2; y <= max_y + 1e-9; y += 0.5) {
+    cv::line(img, f.toPx(min_x, y), f.toPx(max_x, y), grid, 1);
+    char label[16];
+    std::snprintf(label, sizeof label, "%.1f", y);
+    cv::putText(img, label, f.toPx(min_x, y) + cv::Point(-38, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                text, 1, cv::LINE_AA);
+  }
+  cv::rectangle(img, f.toPx(min_x, max_y), f.toPx(max_x, min_y), text, 1);
+}
+
+void writePathPlot(const Scenario& s, const EpisodeResult& r, const std::filesystem::path& file) {
+  double min_x = -0.5, max_x = s.goal_m.x() + 0.5, min_y = -1.0, max_y = 1.0;
+  const auto include = [&](double x, double y, double pad) {
+    min_x = std::min(min_x, x - pad);
+    max_x = std::max(max_x, x + pad);
+    min_y = std::min(min_y, y - pad);
+    max_y = std::max(max_y, y + pad);
+  };
+  for (const auto& p : s.world.posts) include(p.position_m.x(), p.position_m.y(), 0.3);
+  for (const auto& p : r.poses) include(p.truth.x_m, p.truth.y_m, 0.2);
+  const PlotFrame f{min_x, max_y, 160.0, 50};
+  cv::Mat img(f.toPx(min_x, min_y).y + f.margin_px, f.toPx(max_x, min_y).x + f.margin_px, CV_8UC3,
+              cv::Scalar(255, 255, 255));
+  drawAxes(img, f, min_x, max_x, min_y, max_y);
+
+  for (const auto& p : s.world.posts) {
+    const cv::Scalar colour = p.is_goalpost ? cv::Scalar(60, 170, 40) : cv::Scalar(40, 40, 40);
+    cv::circle(img, f.toPx(p.position_m.x(), p.position_m.y()),
+               static_cast<int>(std::lround(p.radius_m * f.px_per_m)), colour, cv::FILLED,
+               cv::LINE_AA);
+  }
+  const cv::Point goal = f.toPx(s.goal_m.x(), s.goal_m.y());
+  cv::drawMarker(img, goal, cv::Scalar(0, 0, 220), cv::MARKER_CROSS, 18, 2);
+  cv::circle(img, goal, static_cast<int>(s.limits.goal_tolerance_m * f.px_per_m),
+             cv::Scalar(0, 0, 220), 1, cv::LINE_AA);
+
+  // Odometry (orange, thin) under truth (blue dots at the log rate, as in the paper).
+  for (std::size_t i = 1; i < r.poses.size(); ++i) {
+    cv::line(img, f.toPx(r.poses[i - 1].odometry.x_m, r.poses[i - 1].odometry.y_m),
+             f.toPx(r.poses[i].odometry.x_m, r.poses[i].odometry.y_m), cv::Scalar(0, 140, 255), 1,
+             cv::LINE_AA);
+  }
+  for (const auto& p : r.poses) {
+    cv::circle(img, f.toPx(p.truth.x_m, p.truth.y_m), 3, cv::Scalar(200, 80, 20), cv::FILLED,
+               cv::LINE_AA);
+  }
+  for (const auto& c : r.contact_log) {
+    cv::drawMarker(img, f.toPx(c.point_m.x(), c.point_m.y()), cv::Scalar(0, 0, 255),
+                   cv::MARKER_TILTED_CROSS, 16, 2);
+  }
+  char title[256];
+  std::snprintf(title, sizeof title, "%s  start=%s  seed=%llu  planner=%s  -> %s",
+                s.name.c_str(), r.start.c_str(), static_cast<unsigned long long>(r.seed),
+                r.planner.c_str(), toString(r.outcome));
+  cv::putText(img, title, {f.margin_px, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
+  cv::putText(img, "blue: true path (8 Hz)  orange: odometry  x: contact", {f.margin_px, img.rows - 12},
+              cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
+  if (!cv::imwrite(file.string(), img)) throw std::runtime_error(file.string() + ": cannot write");
+}
+
+void writeResultJson(const EpisodeResult& r, const std::filesystem::path& file) {
+  nlohmann::json j;
+  j["scenario"] = r.scenario;
+  j["start"] = r.start;
+  j["planner"] = r.planner;
+  j["seed"] = r.seed;
+  j["outcome"] = toString(r.outcome);
+  j["time_to_goal_s"] = r.time_to_goal_s ? nlohmann::json(*r.time_to_goal_s) : nlohmann::json();
+  j["path_length_m"] = r.path_length_m;
+  j["min_clearance_m"] = r.min_clearance_m;
+  j["contacts"] = r.contacts;
+  j["sim_time_s"] = r.sim_time_s;
+  j["camera_frames"] = r.camera_frames;
+  j["wall_time_s"] = r.wall_time_s;
+  j["real_time_factor"] = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const auto& c : r.contact_log) {
+    contacts.push_back({{"t_s", c.time_s}, {"kind", static_cast<int>(c.kind)}, {"other", c.other},
+                        {"x_m", c.point_m.x()}, {"y_m", c.point_m.y()}});
+  }
+  j["contact_log"] = contacts;
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+  out << j.dump(2) << "\n";
+}
+
+}  // namespace
+
+void writeCameraPng(const hal::CameraFrame& frame, const std::filesystem::path& file) {
+  const std::vector<std::uint8_t> rgb = hal::yuyvToRgb(frame);
+  cv::Mat img(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(img, bgr, cv::COLOR_RGB2BGR);
+  if (!cv::imwrite(file.string(), bgr)) throw std::runtime_error(file.string() + ": cannot write");
+}
+
+void writeEpisodeOutputs(const Scenario& scenario, const EpisodeResult& r,
+                         const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  writePoseLog(r, dir / "pose_log.csv");
+  writePathPlot(scenario, r, dir / "path.png");
+  writeResultJson(r, dir / "result.json");
+  if (!r.frames.empty()) {
+    std::filesystem::create_directories(dir / "frames");
+    for (const hal::CameraFrame& f : r.frames) {
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%05llu_%07.3fs.png",
+                    static_cast<unsigned long long>(f.sequence), f.stamp_s);
+      writeCameraPng(f, dir / "frames" / name);
+    }
+  }
+}
+
+}  // namespace turf::scenarios
