@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# turf set-up: install the Debian 12 packages that are missing, configure and build Release.
+#   scripts/setup.sh          install + build
+#   scripts/setup.sh run      install + build + run the default episode (embedded slalom)
+#   scripts/setup.sh test     install + build + run the whole test suite
+# Idempotent: installs only what is missing and rebuilds incrementally. Works as root or via sudo.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${TURF_BUILD_DIR:-$here/build}"
+jobs="${TURF_JOBS:-2}"
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev                    # linear algebra, the interfaces' types
+  libbullet-dev                    # physics and collision (world/)
+  libosmesa6-dev libgl-dev         # headless CPU rendering of head cameras (world/)
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
+  libompl-dev                      # sampling-based planners (planning/ompl/)
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev  # OMPL's CMake config needs these
+  libyaml-cpp-dev                  # scenario files with line numbers in errors
+  libcli11-dev                     # the turf command line
+  nlohmann-json3-dev               # result and report files
+  libgtest-dev libgmock-dev        # tests
+  libbenchmark-dev                 # benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all packages present"
+fi
+
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j"$jobs"
+
+case "${1:-}" in
+  run)
+    shift
+    mkdir -p "$here/out"
+    "$build/turf" run --start center --seed 1 --out "$here/out/slalom-center" "$@"
+    ;;
+  test)
+    shift
+    ctest --test-dir "$build" --output-on-failure -j"$jobs" "$@"
+    ;;
+  "") ;;
+  *) echo "setup: unknown mode '$1' (use: run, test)" >&2; exit 2 ;;
+esac
