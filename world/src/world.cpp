@@ -1,1 +1,239 @@
-namespace turf::world {}
+// World: glue of the kinematic humanoids (humanoid.hpp), their HAL faces (sim_robot.hpp),
+// the Bullet world (physics.hpp) and the OSMesa cameras (renderer.hpp). One step = one
+// control tick: servos -> kinematic posing -> Bullet substeps -> contact begin events ->
+// the camera frames that are due (frame k of a camera at rate f is due in the first tick
+// whose time t satisfies floor(t f) >= k), all cameras of that tick rendered together.
+#include "turf/world/world.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "footprint.hpp"
+#include "humanoid.hpp"
+#include "mesh.hpp"
+#include "physics.hpp"
+#include "renderer.hpp"
+#include "scene.hpp"
+#include "sim_robot.hpp"
+#include "turf/hal/yuyv.hpp"
+
+namespace turf::world {
+namespace {
+
+using detail::Humanoid;
+using detail::Vertex;
+
+constexpr Rgb kLimbRgb{85, 85, 90};
+constexpr Rgb kHeadRgb{70, 70, 75};
+constexpr double kFallenTilt_rad = 60.0 * std::numbers::pi / 180.0;
+constexpr double kFallenHeight_m = 0.12;
+constexpr int kBallSlices = 12;
+constexpr int kBallStacks = 8;
+
+/// Vertex ranges of one robot in the dynamic array; its head is [head_first, end).
+struct RobotRange {
+  int first = 0;
+  int head_first = 0;
+  int end = 0;
+};
+
+/// Link draw order: every link but the head, then the head (so it can be skipped).
+std::array<hal::Link, hal::kLinkCount> linkDrawOrder() {
+  std::array<hal::Link, hal::kLinkCount> order{};
+  int n = 0;
+  for (int l = 0; l < hal::kLinkCount; ++l) {
+    if (static_cast<hal::Link>(l) != hal::Link::Head) order[n++] = static_cast<hal::Link>(l);
+  }
+  order[n] = hal::Link::Head;
+  return order;
+}
+
+/// Floor of the frame clock at tick `tick` (small epsilon against 0.1 * 30 = 2.9999...).
+long long frameClock(std::uint64_t tick, double dt_s, double rate_hz) {
+  return static_cast<long long>(std::floor(static_cast<double>(tick) * dt_s * rate_hz + 1e-9));
+}
+
+}  // namespace
+
+struct World::Impl {
+  WorldSpec spec;
+  std::uint64_t seed = 0;
+  std::vector<detail::StaticSolid> solids;
+  detail::LinkExtents extents{};
+  std::vector<std::unique_ptr<Humanoid>> bodies;
+  std::vector<std::unique_ptr<detail::SimRobot>> robots;
+  std::unique_ptr<detail::Physics> physics;
+  std::unique_ptr<detail::Renderer> renderer;
+  std::vector<Vertex> ground_mesh, solid_mesh, dynamic_mesh;
+  std::vector<RobotRange> ranges;
+  std::uint64_t dynamic_tick = ~0ULL;  // tick the dynamic mesh was built for
+  std::uint64_t tick = 0;
+  std::vector<detail::Touch> touching;
+  std::vector<ContactEvent> events;
+  std::vector<std::uint8_t> rgb_scratch;
+
+  Impl(const WorldSpec& s, std::uint64_t world_seed) : spec(s), seed(world_seed) {
+    if (spec.robots.empty()) throw std::invalid_argument("turf::world: a world needs a robot");
+    if (!(spec.physics.control_dt_s > 0.0)) throw std::invalid_argument("turf::world: control_dt_s must be > 0");
+    solids = detail::staticSolids(spec);
+    const hal::Kinematics kin(spec.model.body);
+    for (int l = 0; l < hal::kLinkCount; ++l) extents[l] = kin.linkHalfExtents(static_cast<hal::Link>(l));
+    std::vector<hal::LinkPoses> links;
+    for (int i = 0; i < static_cast<int>(spec.robots.size()); ++i) {
+      const RobotSpec& r = spec.robots[i];
+      bodies.push_back(std::make_unique<Humanoid>(spec.model, r.start));
+      robots.push_back(std::make_unique<detail::SimRobot>(r.name, spec.model, *bodies.back(),
+                                                          spec.physics, seed, i));
+      links.push_back(bodies.back()->linksInWorld());
+    }
+    physics = std::make_unique<detail::Physics>(spec, solids, extents, links);
+    renderer = std::make_unique<detail::Renderer>(spec.model.camera.width, spec.model.camera.height);
+    detail::buildGround(spec.field, ground_mesh);
+    detail::buildSolids(solids, solid_mesh);
+    touching = physics->touching();  // contacts present at the start are not "new"
+  }
+
+  double time() const { return static_cast<double>(tick) * spec.physics.control_dt_s; }
+
+  /// Rebuilds the ball and robot triangles in world coordinates (once per tick at most).
+  void updateDynamicMesh() {
+    if (dynamic_tick == tick) return;
+    dynamic_tick = tick;
+    dynamic_mesh.clear();
+    detail::MeshBuilder mb(dynamic_mesh);
+    if (spec.ball.present) {
+      mb.sphere(physics->ballPosition(), spec.ball.radius_m, kBallSlices, kBallStacks,
+                {spec.ball.rgb, TruthLabel::Ball});
+    }
+    ranges.assign(bodies.size(), {});
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      ranges[i].first = static_cast<int>(dynamic_mesh.size());
+      for (hal::Link l : linkDrawOrder()) {
+        if (l == hal::Link::Head) ranges[i].head_first = static_cast<int>(dynamic_mesh.size());
+        const Rgb rgb = l == hal::Link::Torso ? spec.robots[i].marker_rgb
+                        : l == hal::Link::Head ? kHeadRgb : kLimbRgb;
+        mb.box(bodies[i]->linksInWorld()[static_cast<int>(l)], extents[static_cast<int>(l)],
+               {rgb, TruthLabel::Robot});
+      }
+      ranges[i].end = static_cast<int>(dynamic_mesh.size());
+    }
+  }
+
+  /// Renders robot i's camera (its own head skipped) into rgb_scratch.
+  void renderInto(int i, detail::RenderMode mode) {
+    updateDynamicMesh();
+    detail::DrawScene scene;
+    scene.ground = &ground_mesh;
+    scene.solids = &solid_mesh;
+    scene.dynamic = &dynamic_mesh;
+    const RobotRange& own = ranges[i];
+    scene.dynamic_ranges = {{0, own.head_first},
+                            {own.end, static_cast<int>(dynamic_mesh.size()) - own.end}};
+    renderer->render(scene, bodies[i]->cameraInWorld(), spec.model.camera.intrinsics, mode,
+                     rgb_scratch);
+  }
+
+  void renderDueCameras() {
+    const double rate = spec.model.camera.frame_rate_hz;
+    if (!(rate > 0.0)) return;
+    const double dt = spec.physics.control_dt_s;
+    if (frameClock(tick, dt, rate) <= frameClock(tick - 1, dt, rate)) return;
+    const hal::CameraSpec& cam = spec.model.camera;
+    for (int i = 0; i < static_cast<int>(robots.size()); ++i) {
+      if (!robots[i]->active()) continue;
+      renderInto(i, detail::RenderMode::Shaded);
+      hal::CameraFrame frame;
+      frame.width = cam.width;
+      frame.height = cam.height;
+      frame.yuyv = hal::rgbToYuyv(rgb_scratch, cam.width, cam.height);
+      frame.intrinsics = cam.intrinsics;
+      frame.stamp_s = time();
+      robots[i]->deliverFrame(std::move(frame));
+    }
+  }
+
+  /// Begin-only events: pairs touching now that did not touch after the previous tick.
+  void updateContacts() {
+    std::vector<detail::Touch> now = physics->touching();
+    events.clear();
+    for (const detail::Touch& t : now) {
+      if (std::binary_search(touching.begin(), touching.end(), t)) continue;
+      events.push_back({time(), t.kind, t.robot, t.other, t.point_m});
+    }
+    touching = std::move(now);
+  }
+
+  void step() {
+    const double dt = spec.physics.control_dt_s;
+    ++tick;
+    std::vector<hal::LinkPoses> links;
+    links.reserve(bodies.size());
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const hal::Pose3 torso_before = bodies[i]->torsoInWorld();
+      bodies[i]->step(dt, spec.physics.servo_max_speed_scale);
+      robots[i]->afterStep(time(), dt, torso_before);
+      links.push_back(bodies[i]->linksInWorld());
+    }
+    physics->step(dt, spec.physics.substeps, links);
+    updateContacts();
+    renderDueCameras();
+  }
+
+  double clearance(int i) const {
+    double best = std::numeric_limits<double>::infinity();
+    const Humanoid& body = *bodies[i];
+    for (int l = 0; l < hal::kLinkCount; ++l) {
+      const hal::Pose3& pose = body.linksInWorld()[l];
+      const auto hull = detail::boxFootprint(pose, extents[l]);
+      const double min_z = detail::boxMinZ(pose, extents[l]);
+      for (const PostSpec& p : spec.posts) {
+        if (p.is_goalpost || min_z > p.height_m) continue;
+        best = std::min(best, detail::signedDistanceToConvex(hull, p.position_m) - p.radius_m);
+      }
+    }
+    return best;
+  }
+};
+
+World::World(const WorldSpec& spec, std::uint64_t seed) : impl_(std::make_unique<Impl>(spec, seed)) {}
+World::~World() = default;
+
+int World::robotCount() const { return static_cast<int>(impl_->robots.size()); }
+hal::Robot& World::robot(int i) { return *impl_->robots.at(i); }
+void World::step() { impl_->step(); }
+double World::time() const { return impl_->time(); }
+Eigen::Vector3d World::ballPosition() const { return impl_->physics->ballPosition(); }
+const std::vector<ContactEvent>& World::newContacts() const { return impl_->events; }
+double World::clearanceToPosts(int i) const { return impl_->clearance(i); }
+std::string World::rendererName() const { return impl_->renderer->name(); }
+const WorldSpec& World::spec() const { return impl_->spec; }
+
+RobotTruth World::truth(int i) const {
+  const Humanoid& body = *impl_->bodies.at(i);
+  RobotTruth t;
+  t.torso = body.torsoInWorld();
+  t.camera = body.cameraInWorld();
+  const Eigen::Matrix3d r = t.torso.linear();
+  t.base = {t.torso.translation().x(), t.torso.translation().y(), std::atan2(r(1, 0), r(0, 0))};
+  const double tilt_rad = std::acos(std::clamp(r(2, 2), -1.0, 1.0));
+  t.fallen = tilt_rad > kFallenTilt_rad || t.torso.translation().z() < kFallenHeight_m;
+  return t;
+}
+
+RgbImage World::renderCamera(int i) {
+  impl_->renderInto(i, detail::RenderMode::Shaded);
+  return {impl_->spec.model.camera.width, impl_->spec.model.camera.height, impl_->rgb_scratch};
+}
+
+TruthImage World::renderTruth(int i) {
+  impl_->renderInto(i, detail::RenderMode::Truth);
+  TruthImage img{impl_->spec.model.camera.width, impl_->spec.model.camera.height, {}};
+  img.labels.resize(static_cast<std::size_t>(img.width) * img.height);
+  for (std::size_t p = 0; p < img.labels.size(); ++p) {
+    img.labels[p] = detail::labelFromRed(impl_->rgb_scratch[3 * p]);
+  }
+  return img;
+}
+
+}  // namespace turf::world

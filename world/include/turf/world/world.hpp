@@ -41,7 +41,17 @@ struct TruthImage {
 };
 
 /// What two bodies touched.
-enum class ContactKind : std::uint8_t { RobotPost, RobotGoalpost, RobotRobot, RobotBall, BallPost };
+/// RobotGoal / BallGoal: a soccer goal (posts or crossbar); `other` is the goal index
+/// (0: goal at the field's -x end, 1: at its +x end).
+enum class ContactKind : std::uint8_t {
+  RobotPost,      ///< robot link vs obstacle post (`other` = post index)
+  RobotGoalpost,  ///< robot link vs slalom goalpost (`other` = post index)
+  RobotRobot,     ///< two robots (`robot` < `other`)
+  RobotBall,      ///< robot link vs ball (`other` = -1)
+  BallPost,       ///< ball vs any post, obstacle or goalpost (`other` = post index)
+  RobotGoal,      ///< robot link vs soccer goal (`other` = goal index)
+  BallGoal,       ///< ball vs soccer goal (`other` = goal index)
+};
 
 /// A contact that began during a step.
 struct ContactEvent {

@@ -32,6 +32,8 @@ struct FieldSpec {
   double goal_area_length_m = 1.0;     ///< goal area depth
   double goal_area_width_m = 3.0;      ///< goal area width
   bool soccer_goals = true;            ///< draw the two white soccer goals at the field ends
+  bool penalty_marks = true;           ///< draw the two penalty mark crosses
+  double penalty_mark_distance_m = 1.5;  ///< penalty mark distance from its goal line
   Rgb carpet_rgb{40, 140, 50};         ///< carpet colour
   Rgb line_rgb{240, 240, 240};         ///< line and soccer-goal colour
 };
