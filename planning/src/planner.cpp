@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "turf/planning/potential_field.hpp"
+
 namespace turf::planning {
 
 const char* toString(PlanStatus s) {
@@ -50,6 +52,8 @@ using Factory = std::function<std::unique_ptr<Planner>(const MotionLimits&)>;
 const std::map<std::string, Factory>& registry() {
   static const std::map<std::string, Factory> r = {
       {"go_to_goal", [](const MotionLimits& l) { return std::make_unique<GoToGoalPlanner>(l); }},
+      {"potential_field",
+       [](const MotionLimits& l) { return std::make_unique<PotentialFieldPlanner>(l); }},
   };
   return r;
 }

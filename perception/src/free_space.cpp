@@ -1,0 +1,164 @@
+// Free-space contours, histogram (paper eq. 1) and clustering (paper Table I). See the header.
+#include "turf/perception/free_space.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace turf::perception {
+
+const char* toString(ColumnState s) {
+  switch (s) {
+    case ColumnState::Free: return "free";
+    case ColumnState::Boundary: return "boundary";
+    case ColumnState::Blocked: return "blocked";
+    case ColumnState::OutOfRange: return "out_of_range";
+  }
+  return "?";
+}
+
+std::optional<FreeSpaceMethod> freeSpaceMethodFromName(std::string_view name) {
+  if (name == "histogram") return FreeSpaceMethod::Histogram;
+  if (name == "clustering") return FreeSpaceMethod::Clustering;
+  return std::nullopt;
+}
+
+const char* toString(FreeSpaceMethod m) {
+  return m == FreeSpaceMethod::Histogram ? "histogram" : "clustering";
+}
+
+void Contour::reshape(int cols, int rws, int scale) {
+  columns = cols;
+  rows = rws;
+  scale_px = scale;
+  state.resize(cols);
+  boundary_row.resize(cols);
+}
+
+void freeSpaceHistogram(const LabelImage& label_b, const FreeSpaceParams& params, Contour& out) {
+  const int w = label_b.width, h = label_b.height;
+  out.reshape(w, h, label_b.scale_px);
+  const std::uint8_t mask = params.free_mask;
+  const std::uint8_t* d = label_b.data.data();
+  // F(c), accumulated row by row (cache-friendly)
+  static_assert(sizeof(std::int16_t) == 2);
+  std::int16_t* count = out.boundary_row.data();
+  std::fill(count, count + w, std::int16_t{0});
+  for (int r = 0; r < h; ++r) {
+    const std::uint8_t* row = d + static_cast<std::size_t>(r) * w;
+    for (int c = 0; c < w; ++c) count[c] = static_cast<std::int16_t>(count[c] + ((row[c] & mask) != 0));
+  }
+  for (int c = 0; c < w; ++c) {
+    const int f = count[c];
+    if (f >= h) {
+      out.state[c] = ColumnState::Free;
+      out.boundary_row[c] = -1;
+      continue;
+    }
+    if (f == 0) {
+      out.state[c] = ColumnState::Blocked;
+      out.boundary_row[c] = static_cast<std::int16_t>(h - 1);
+      continue;
+    }
+    // boundary F(c) rows up; move down while the row below it is not free
+    int low = h - 1 - f;
+    while (low + 1 < h && (d[static_cast<std::size_t>(low + 1) * w + c] & mask) == 0) ++low;
+    if (low >= h - 1) {
+      out.state[c] = ColumnState::Blocked;
+      out.boundary_row[c] = static_cast<std::int16_t>(h - 1);
+    } else {
+      out.state[c] = ColumnState::Boundary;
+      out.boundary_row[c] = static_cast<std::int16_t>(low);
+    }
+  }
+}
+
+int columnClusters(const LabelImage& label_b, int col, const FreeSpaceParams& params,
+                   ColumnCluster* out, int max_clusters) {
+  const int w = label_b.width, h = label_b.height;
+  const std::uint8_t* d = label_b.data.data() + col;
+  int found = 0;
+  int last_occupied = -1'000'000;
+  ColumnCluster cur;
+  long row_sum = 0;
+  const auto flush = [&]() {
+    if (cur.size == 0) return;
+    cur.centroid = static_cast<float>(row_sum) / static_cast<float>(cur.size);
+    if (found < max_clusters) out[found] = cur;
+    ++found;
+  };
+  for (int r = 0; r < h; ++r) {
+    if ((d[static_cast<std::size_t>(r) * w] & params.free_mask) != 0) continue;
+    if (r - last_occupied - 1 > params.cluster_gap_rows) {
+      flush();
+      cur = ColumnCluster{r, r, 0, 0.0f};
+      row_sum = 0;
+    }
+    cur.low = r;
+    ++cur.size;
+    row_sum += r;
+    last_occupied = r;
+  }
+  flush();
+  return found;
+}
+
+void freeSpaceClustering(const LabelImage& label_b, const FreeSpaceParams& params, Contour& out) {
+  const int w = label_b.width, h = label_b.height;
+  out.reshape(w, h, label_b.scale_px);
+  constexpr int kMaxClusters = 64;
+  ColumnCluster clusters[kMaxClusters];
+  const double free_rows = params.free_fraction * h;
+  const double blocked_rows = params.blocked_fraction * h;
+  const double min_size = params.min_cluster_fraction * h;
+  const double bottom_block_size = params.bottom_cluster_blocks_fraction * h;
+  const int bottom_limit = h - params.bottom_rows_ignored;  // rows >= this are "bottom"
+
+  for (int c = 0; c < w; ++c) {
+    const int n = std::min(columnClusters(label_b, c, params, clusters, kMaxClusters), kMaxClusters);
+    int occupied = 0;
+    for (int i = 0; i < n; ++i) occupied += clusters[i].size;
+    ColumnState state = ColumnState::Free;
+    int boundary = -1;
+    if (occupied > blocked_rows) {
+      state = ColumnState::Blocked;
+      boundary = h - 1;
+    } else if (occupied >= free_rows) {
+      // the lowest qualifying cluster is the nearest obstacle
+      for (int i = n - 1; i >= 0; --i) {
+        const ColumnCluster& k = clusters[i];
+        if (k.low >= bottom_limit) {
+          if (k.size >= bottom_block_size) {
+            state = ColumnState::Blocked;
+            boundary = h - 1;
+            break;
+          }
+          continue;
+        }
+        if (k.size >= min_size) {
+          state = ColumnState::Boundary;
+          boundary = k.low;
+          break;
+        }
+      }
+    }
+    out.state[c] = state;
+    out.boundary_row[c] = static_cast<std::int16_t>(boundary);
+  }
+}
+
+void freeSpace(const LabelImage& label_b, FreeSpaceMethod method, const FreeSpaceParams& params,
+               Contour& out) {
+  if (method == FreeSpaceMethod::Histogram) {
+    freeSpaceHistogram(label_b, params, out);
+  } else {
+    freeSpaceClustering(label_b, params, out);
+  }
+}
+
+Contour freeSpace(const LabelImage& label_b, FreeSpaceMethod method, const FreeSpaceParams& params) {
+  Contour c;
+  freeSpace(label_b, method, params, c);
+  return c;
+}
+
+}  // namespace turf::perception

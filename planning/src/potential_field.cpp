@@ -1,0 +1,69 @@
+// The paper's potential field (sec. VII.A) over the occupancy grid. See the header.
+#include "turf/planning/potential_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "turf/perception/occupancy_grid.hpp"
+
+namespace turf::planning {
+
+FieldVector evaluateField(const Eigen::Vector2d& goal_in_body, const perception::OccupancyGrid* grid,
+                          const PotentialFieldParams& params) {
+  FieldVector f;
+  // attraction: unit vector along the goal bearing
+  const double goal_distance = goal_in_body.norm();
+  if (goal_distance > 1e-9) f.attraction_m_per_step = params.attraction_m_per_step * goal_in_body / goal_distance;
+  if (grid == nullptr) return f;
+
+  // repulsion: probability-weighted unit vectors from occupied cells to the robot
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int count = 0;
+  grid->forEachOccupiedWithin(
+      Eigen::Vector2d::Zero(), params.repulsion_range_m, params.occupied_probability,
+      [&](const Eigen::Vector2d& cell_in_body, double p) {
+        const double d = cell_in_body.norm();
+        if (d < 1e-9) return;
+        sum -= p * cell_in_body / d;
+        ++count;
+      });
+  f.repelling_cells = count;
+  if (count == 0) return f;
+  const double n = sum.norm();
+  if (params.normalise_repulsion) {
+    if (n > 1e-12) f.repulsion_m_per_step = params.repulsion_m_per_step * sum / n;
+  } else {
+    f.repulsion_m_per_step = params.repulsion_m_per_step * sum;
+  }
+  return f;
+}
+
+VelocityCommand fieldCommand(const FieldVector& field, double goal_bearing_rad,
+                             const PotentialFieldParams& params, const MotionLimits& limits) {
+  const Eigen::Vector2d v_m_s = field.total() / params.step_period_s;
+  VelocityCommand cmd;
+  cmd.vx_m_s = std::clamp(v_m_s.x(), -limits.max_backward_m_s, limits.max_forward_m_s);
+  cmd.vy_m_s = std::clamp(v_m_s.y(), -limits.max_lateral_m_s, limits.max_lateral_m_s);
+  cmd.omega_rad_s = std::clamp(params.heading_gain_per_step * goal_bearing_rad / params.step_period_s,
+                               -limits.max_turn_rad_s, limits.max_turn_rad_s);
+  return cmd;
+}
+
+PlanResult PotentialFieldPlanner::plan(const PlanRequest& request) {
+  PlanResult result;
+  const Eigen::Vector2d goal_in_body = request.robot_in_odom.inverse().apply(request.goal_in_odom);
+  if (goal_in_body.norm() < limits_.goal_tolerance_m) {
+    result.status = PlanStatus::GoalReached;
+    return result;
+  }
+  // an occupied robot cell is not reported as StartOccupied: the field itself pushes out of it
+  const FieldVector field = evaluateField(goal_in_body, request.grid, params_);
+  const double bearing = std::atan2(goal_in_body.y(), goal_in_body.x());
+  result.command = fieldCommand(field, bearing, params_, limits_);
+  // one-step look-ahead of the commanded direction, for display
+  const Eigen::Vector2d step_in_body = field.total();
+  result.path_odom = {request.robot_in_odom.position(), request.robot_in_odom.apply(step_in_body)};
+  return result;
+}
+
+}  // namespace turf::planning
