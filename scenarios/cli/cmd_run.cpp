@@ -30,6 +30,7 @@ void run(const RunArgs& a) {
   if (a.save_frames) o.frame_interval_s = a.frames_every_s > 0 ? a.frames_every_s : 1.0;
   const scenarios::EpisodeResult r = scenarios::runEpisode(s, o);
   std::printf("%s\n", scenarios::resultLine(r).c_str());
+  std::fflush(stdout);
   std::fprintf(stderr, "turf: %.2f s simulated in %.2f s wall (real-time factor %.1f), %ld frames\n",
                r.sim_time_s, r.wall_time_s, r.sim_time_s / std::max(1e-9, r.wall_time_s),
                r.camera_frames);

@@ -25,6 +25,17 @@ struct PlotFrame {
   }
 };
 
+const char* toString(world::ContactKind k) {
+  switch (k) {
+    case world::ContactKind::RobotPost: return "robot_post";
+    case world::ContactKind::RobotGoalpost: return "robot_goalpost";
+    case world::ContactKind::RobotRobot: return "robot_robot";
+    case world::ContactKind::RobotBall: return "robot_ball";
+    case world::ContactKind::BallPost: return "ball_post";
+  }
+  return "?";
+}
+
 void writePoseLog(const EpisodeResult& r, const std::filesystem::path& file) {
   std::ofstream out(file);
   if (!out) throw std::runtime_error(file.string() + ": cannot write");
@@ -126,7 +137,7 @@ void writeResultJson(const EpisodeResult& r, const std::filesystem::path& file) 
   j["real_time_factor"] = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
   nlohmann::json contacts = nlohmann::json::array();
   for (const auto& c : r.contact_log) {
-    contacts.push_back({{"t_s", c.time_s}, {"kind", static_cast<int>(c.kind)}, {"other", c.other},
+    contacts.push_back({{"t_s", c.time_s}, {"kind", toString(c.kind)}, {"other", c.other},
                         {"x_m", c.point_m.x()}, {"y_m", c.point_m.y()}});
   }
   j["contact_log"] = contacts;

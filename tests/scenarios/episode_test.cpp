@@ -1,8 +1,10 @@
 // Integration: headless slalom episodes through the whole stack (world, HAL, agent, walk).
 #include "turf/scenarios/episode.hpp"
+#include "turf/scenarios/yaml_reader.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
