@@ -26,7 +26,7 @@ namespace {
 
 bool isCollision(const world::ContactEvent& c) {
   return c.kind == world::ContactKind::RobotPost || c.kind == world::ContactKind::RobotRobot ||
-         c.kind == world::ContactKind::RobotGoalpost;
+         c.kind == world::ContactKind::RobotGoalpost || c.kind == world::ContactKind::RobotGoal;
 }
 
 /// Judges "stuck" on ground truth: less than `progress_m` closer to the goal over `window_s`.

@@ -32,6 +32,8 @@ const char* toString(world::ContactKind k) {
     case world::ContactKind::RobotRobot: return "robot_robot";
     case world::ContactKind::RobotBall: return "robot_ball";
     case world::ContactKind::BallPost: return "ball_post";
+    case world::ContactKind::RobotGoal: return "robot_goal";
+    case world::ContactKind::BallGoal: return "ball_goal";
   }
   return "?";
 }
