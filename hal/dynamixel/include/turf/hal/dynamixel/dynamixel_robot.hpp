@@ -1,0 +1,102 @@
+// hal::Robot over a Dynamixel bus: the real robot (or the emulated bus) behind the same
+// interface as the simulator. Lifecycle after ros2_control and ROBOTIS dynamixel_hardware_
+// interface: activate = scan + model check -> read present -> goal = present -> torque on;
+// deactivate = torque off (also on SIGINT/SIGTERM via a stop predicate, on the write watchdog,
+// and in the destructor). References: shared/reference/hal-dynamixel.md sections 5, 7, 10.2-10.3.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "turf/hal/dynamixel/bus.hpp"
+#include "turf/hal/dynamixel/bus_cycle.hpp"
+#include "turf/hal/dynamixel/camera.hpp"
+#include "turf/hal/dynamixel/posix_serial.hpp"
+#include "turf/hal/robot.hpp"
+#include "turf/hal/robot_model.hpp"
+
+namespace turf::hal::dynamixel {
+
+/// Settings of a DynamixelRobot.
+struct DynamixelRobotConfig {
+  std::string port_label = "bus";          ///< used by name() ("dynamixel:<label>")
+  Protocol protocol = Protocol::V1;        ///< one protocol per port
+  BusTiming timing{};                      ///< baud, return delay, USB latency
+  CycleConfig cycle{};                     ///< period, budget, CM-730
+  hal::RobotModel model = hal::darwinOpModel();  ///< joints (IDs, limits, directions)
+  const ServoModel* servo = &mx28();       ///< servo model of every joint
+  std::vector<hal::JointId> joints;        ///< joints on this bus; empty = all 20
+  bool require_all_joints = true;          ///< refuse to activate when a servo is missing
+  bool use_cm730 = true;                   ///< DARwIn-OP: DXL power on + IMU at ID 200 (1.0 only)
+  double dxl_power_settle_s = 0.3;         ///< wait after DXL power on (DARwIn-OP Framework)
+  double watchdog_timeout_s = 0.5;         ///< torque off when write() is not called this long
+  std::uint8_t bus_watchdog_20ms = 5;      ///< 2.0 servo Bus Watchdog (x 20 ms); 0 = off
+  int stale_limit_cycles = 62;             ///< a joint stale this many cycles (~0.5 s) fails write()
+  std::function<bool()> stop_requested;    ///< e.g. [&]{ return stop_signal.requested(); }
+};
+
+/// The DARwIn-OP (MX-28, protocol 1.0, CM-730) configuration for a port.
+DynamixelRobotConfig darwinOpConfig(const std::string& port_label);
+/// A ROBOTIS-OP3-like configuration (XM430-W350, protocol 2.0, 2 Mbps, no CM-730).
+DynamixelRobotConfig op3LikeConfig(const std::string& port_label);
+
+/// A humanoid on a Dynamixel bus. Not thread-safe: one agent owns it (hal::Robot contract).
+class DynamixelRobot final : public hal::Robot {
+ public:
+  /// A robot on an already-open transport (owned), on the transport's clock.
+  DynamixelRobot(std::unique_ptr<ByteTransport> transport, DynamixelRobotConfig config,
+                 std::unique_ptr<CameraSource> camera = nullptr);
+  /// Opens a serial port (checking the latency timer) and builds the robot on it.
+  static Result<std::unique_ptr<DynamixelRobot>> open(const std::string& port,
+                                                      const SerialOptions& serial,
+                                                      DynamixelRobotConfig config, Clock& clock,
+                                                      std::unique_ptr<CameraSource> camera = nullptr);
+  /// Torque off.
+  ~DynamixelRobot() override;
+
+  /// Scan + model check, read present, goal = present, torque on, Bus Watchdog on. Idempotent.
+  hal::Status activate() override;
+  /// One group read of the joints (+ IMU, camera). Also runs checkSafety().
+  hal::Sensors read() override;
+  /// One sync write of goals (and of Torque Enable when `enabled` flags changed).
+  hal::Status write(const hal::Commands& commands) override;
+  /// Torque off on every servo (broadcast). Idempotent.
+  void deactivate() override;
+  /// "dynamixel:<port_label>".
+  std::string name() const override;
+
+  /// Stop request and write watchdog: deactivates and fails when either fired. Call it from the
+  /// owner's loop when the agent may stall (read() and write() call it too).
+  hal::Status checkSafety();
+  /// True between a successful activate() and deactivate().
+  bool active() const { return active_; }
+  /// Devices found by the last activate() scan.
+  const std::vector<PingInfo>& scanResult() const { return scan_; }
+  /// The cycle (readings, budget, timing).
+  const BusCycle& cycle() const { return *cycle_; }
+  /// The bus (counters).
+  const DynamixelBus& bus() const { return *bus_; }
+
+ private:
+  hal::Status scanAndCheck();
+  hal::Status torqueOnAtPresent();
+  hal::Status fail(std::string why);
+  void fillJoints(hal::Sensors& s) const;
+  void fillImu(hal::Sensors& s) const;
+
+  std::unique_ptr<ByteTransport> transport_;
+  DynamixelRobotConfig config_;
+  std::unique_ptr<CameraSource> camera_;
+  std::unique_ptr<DynamixelBus> bus_;
+  std::unique_ptr<BusCycle> cycle_;
+  std::vector<PingInfo> scan_;
+  std::vector<bool> torque_;         // by binding index
+  bool active_ = false;
+  Nanos last_write_{0};
+  std::string safety_reason_;
+};
+
+}  // namespace turf::hal::dynamixel
