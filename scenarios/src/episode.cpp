@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "turf/planning/stuck_detector.hpp"
 #include "turf/scenarios/yaml_reader.hpp"
 
 namespace turf::scenarios {
@@ -28,28 +29,6 @@ bool isCollision(const world::ContactEvent& c) {
   return c.kind == world::ContactKind::RobotPost || c.kind == world::ContactKind::RobotRobot ||
          c.kind == world::ContactKind::RobotGoalpost || c.kind == world::ContactKind::RobotGoal;
 }
-
-/// Judges "stuck" on ground truth: less than `progress_m` closer to the goal over `window_s`.
-class ProgressWatch {
- public:
-  ProgressWatch(double progress_m, double window_s) : progress_m_(progress_m), window_s_(window_s) {}
-  /// Feeds the distance to the goal at time t; true when stuck.
-  bool update(double t_s, double distance_m) {
-    if (!anchored_ || distance_m < anchor_distance_m_ - progress_m_) {
-      anchored_ = true;
-      anchor_t_s_ = t_s;
-      anchor_distance_m_ = distance_m;
-      return false;
-    }
-    return t_s - anchor_t_s_ >= window_s_;
-  }
-
- private:
-  double progress_m_, window_s_;
-  bool anchored_ = false;
-  double anchor_t_s_ = 0.0;
-  double anchor_distance_m_ = 0.0;
-};
 
 }  // namespace
 
@@ -88,7 +67,9 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   double next_log_t = 0.0;
   double next_frame_t = 0.0;
   long last_frame_count = 0;
-  ProgressWatch progress(scenario.limits.stuck_progress_m, scenario.limits.stuck_window_s);
+  // The referee judges "stuck" on ground truth, with the same detector agents may use.
+  planning::StuckDetector progress(
+      {scenario.limits.stuck_progress_m, scenario.limits.stuck_window_s});
   hal::Pose2 last_truth = world.truth(0).base;
   const auto wall_start = std::chrono::steady_clock::now();
   std::chrono::duration<double> in_step{0};
