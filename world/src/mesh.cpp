@@ -11,8 +11,8 @@ namespace {
 
 using Eigen::Vector3d;
 
-constexpr double kAmbient = 0.6;
-constexpr double kDiffuse = 0.4;
+constexpr double kAmbient = 0.75;
+constexpr double kDiffuse = 0.25;
 
 /// Direction towards the light (high, a little from the front-left of the field).
 Vector3d lightDirection() { return Vector3d(0.3, 0.2, 1.0).normalized(); }

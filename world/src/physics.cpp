@@ -74,6 +74,7 @@ struct Physics::Impl {
   btRigidBody* ball = nullptr;
   std::vector<std::array<btRigidBody*, hal::kLinkCount>> links;  // per robot
   std::vector<hal::LinkPoses> link_poses;                        // current, per robot
+  std::set<Touch> ball_touches;  // ball contacts Bullet made during the substeps of a tick
 
   ~Impl() {
     for (auto it = bodies.rbegin(); it != bodies.rend(); ++it) world.removeRigidBody(it->get());
@@ -190,6 +191,39 @@ struct Physics::Impl {
     return true;
   }
 
+  /// Classifies a hit of the ball by anything (link or solid); false for non-event pairs.
+  bool ballTouchAny(const btCollisionObject& other, Touch& t) const {
+    if (static_cast<Body>(other.getUserIndex()) == Body::Link) {
+      t.kind = ContactKind::RobotBall;
+      t.robot = other.getUserIndex2();
+      t.other = -1;
+      return true;
+    }
+    return ballTouch(other, t);
+  }
+
+  /// Records the ball's contacts from Bullet's manifolds (a fast ball may leave a pushing
+  /// foot within one tick, so the end-of-tick query alone would miss the touch).
+  void collectBallManifolds() {
+    if (!ball) return;
+    const int n = dispatcher.getNumManifolds();
+    for (int m = 0; m < n; ++m) {
+      const btPersistentManifold* pm = dispatcher.getManifoldByIndexInternal(m);
+      const btCollisionObject* a = pm->getBody0();
+      const btCollisionObject* b = pm->getBody1();
+      if (a != ball && b != ball) continue;
+      const btCollisionObject* other = a == ball ? b : a;
+      for (int c = 0; c < pm->getNumContacts(); ++c) {
+        const btManifoldPoint& cp = pm->getContactPoint(c);
+        if (cp.getDistance() > btScalar(Physics::kTouchDistance_m)) continue;
+        Touch t;
+        t.point_m = 0.5 * (fromBt(cp.getPositionWorldOnA()) + fromBt(cp.getPositionWorldOnB()));
+        if (ballTouchAny(*other, t)) ball_touches.insert(t);
+        break;
+      }
+    }
+  }
+
   /// Runs contactTest for one object, skipping the ground.
   std::vector<std::pair<const btCollisionObject*, Eigen::Vector3d>> query(btCollisionObject* o) {
     TouchCollector c;
@@ -218,6 +252,7 @@ Physics::~Physics() = default;
 void Physics::step(double dt_s, int substeps, const std::vector<hal::LinkPoses>& links) {
   const int n = std::max(1, substeps);
   const double sub_dt_s = dt_s / n;
+  impl_->ball_touches.clear();
   for (int k = 1; k <= n; ++k) {
     const double alpha = static_cast<double>(k) / n;
     for (std::size_t r = 0; r < impl_->links.size(); ++r) {
@@ -228,12 +263,13 @@ void Physics::step(double dt_s, int substeps, const std::vector<hal::LinkPoses>&
     }
     // maxSubSteps = 0: exactly one internal step of sub_dt_s (no time accumulator).
     impl_->world.stepSimulation(btScalar(sub_dt_s), 0, btScalar(sub_dt_s));
+    impl_->collectBallManifolds();
   }
   impl_->link_poses = links;
 }
 
 std::vector<Touch> Physics::touching() const {
-  std::set<Touch> found;  // keeps the first point seen per pair
+  std::set<Touch> found = impl_->ball_touches;  // keeps the first point seen per pair
   for (std::size_t r = 0; r < impl_->links.size(); ++r) {
     for (btRigidBody* link : impl_->links[r]) {
       for (const auto& [other, point] : impl_->query(link)) {

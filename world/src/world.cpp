@@ -5,7 +5,9 @@
 // whose time t satisfies floor(t f) >= k), all cameras of that tick rendered together.
 #include "turf/world/world.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -91,7 +93,7 @@ struct World::Impl {
     renderer = std::make_unique<detail::Renderer>(spec.model.camera.width, spec.model.camera.height);
     detail::buildGround(spec.field, ground_mesh);
     detail::buildSolids(solids, solid_mesh);
-    touching = physics->touching();  // contacts present at the start are not "new"
+    // touching starts empty: contacts present at the start are reported by the first step.
   }
 
   double time() const { return static_cast<double>(tick) * spec.physics.control_dt_s; }
@@ -195,6 +197,10 @@ struct World::Impl {
     return best;
   }
 };
+
+std::array<double, hal::kJointCount> standingPosture(const hal::RobotModel& model) {
+  return Humanoid::standingPosture(hal::Kinematics(model.body));
+}
 
 World::World(const WorldSpec& spec, std::uint64_t seed) : impl_(std::make_unique<Impl>(spec, seed)) {}
 World::~World() = default;

@@ -4,6 +4,7 @@
 // planted, so a robot moves only because its legs moved.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -69,6 +70,11 @@ struct RobotTruth {
   hal::Pose3 camera = hal::Pose3::Identity(); ///< camera pose in the scenario frame
   bool fallen = false;                   ///< torso tilt beyond 60 deg or torso below 0.12 m
 };
+
+/// Initial joint positions of every simulated humanoid: a crouched standing posture with
+/// both soles flat under the hips, the torso origin 0.295 m above the ground and no tilt,
+/// arms slightly out, head straight (by JointId index, rad).
+std::array<double, hal::kJointCount> standingPosture(const hal::RobotModel& model);
 
 /// A whole simulated world. Not thread-safe; many worlds may live in one process.
 class World {
