@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return app.exit(e) == 0 ? 0 : 2;  // --help is success; bad flags exit 2
   } catch (const turf::scenarios::ConfigError& e) {
     std::fprintf(stderr, "turf: error: %s\n", e.what());
     return 2;
