@@ -5,6 +5,8 @@
 #include "turf/perception/label_image.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstring>
 #include <stdexcept>
 
 namespace turf::perception {
@@ -20,24 +22,32 @@ int labelASubsampling(int frame_width) { return frame_width > 320 ? 2 : 1; }
 
 namespace {
 
-inline std::uint32_t uvIndex(std::uint8_t u, std::uint8_t v) {
-  return (static_cast<std::uint32_t>(u >> 2) << 6) | static_cast<std::uint32_t>(v >> 2);
+/// Table indices of both pixels of one macropixel from its 4 bytes read as a little-endian
+/// word w = Y0 | U << 8 | Y1 << 16 | V << 24: index = (Y>>2)<<12 | (U>>2)<<6 | (V>>2).
+inline void macropixelIndices(std::uint32_t w, std::uint32_t& i0, std::uint32_t& i1) {
+  const std::uint32_t uv = ((w >> 4) & 0xFC0u) | (w >> 26);
+  i0 = ((w << 10) & 0x3F000u) | uv;
+  i1 = ((w >> 6) & 0x3F000u) | uv;
 }
-inline std::uint32_t yIndex(std::uint8_t y) { return static_cast<std::uint32_t>(y >> 2) << 12; }
+
+inline std::uint32_t loadWord(const std::uint8_t* p) {
+  std::uint32_t w;
+  std::memcpy(&w, p, 4);
+  if constexpr (std::endian::native == std::endian::big) w = __builtin_bswap32(w);
+  return w;
+}
 
 /// One row of A, one label per pixel; ORs groups of 4 into the B row accumulator (when kWithB).
 template <bool kWithB>
-void labelRowPerPixel(const std::uint8_t* lut, const std::uint8_t* src, int width,
-                      std::uint8_t* a_row, std::uint8_t* b_row, int b_width) {
+void labelRowPerPixel(const std::uint8_t* __restrict lut, const std::uint8_t* __restrict src,
+                      int width, std::uint8_t* __restrict a_row, std::uint8_t* __restrict b_row,
+                      int b_width) {
   // full 4-pixel groups (2 macropixels) feed B
   for (int bc = 0; bc < b_width; ++bc) {
-    const std::uint8_t* p = src + bc * 8;
-    const std::uint32_t uv0 = uvIndex(p[1], p[3]);
-    const std::uint32_t uv1 = uvIndex(p[5], p[7]);
-    const std::uint8_t l0 = lut[yIndex(p[0]) | uv0];
-    const std::uint8_t l1 = lut[yIndex(p[2]) | uv0];
-    const std::uint8_t l2 = lut[yIndex(p[4]) | uv1];
-    const std::uint8_t l3 = lut[yIndex(p[6]) | uv1];
+    std::uint32_t i0, i1, i2, i3;
+    macropixelIndices(loadWord(src + bc * 8), i0, i1);
+    macropixelIndices(loadWord(src + bc * 8 + 4), i2, i3);
+    const std::uint8_t l0 = lut[i0], l1 = lut[i1], l2 = lut[i2], l3 = lut[i3];
     std::uint8_t* a = a_row + bc * 4;
     a[0] = l0;
     a[1] = l1;
@@ -47,10 +57,10 @@ void labelRowPerPixel(const std::uint8_t* lut, const std::uint8_t* src, int widt
   }
   // leftover pixels (width not a multiple of 4)
   for (int col = b_width * 4; col + 1 < width; col += 2) {
-    const std::uint8_t* p = src + col * 2;
-    const std::uint32_t uv = uvIndex(p[1], p[3]);
-    a_row[col] = lut[yIndex(p[0]) | uv];
-    a_row[col + 1] = lut[yIndex(p[2]) | uv];
+    std::uint32_t i0, i1;
+    macropixelIndices(loadWord(src + col * 2), i0, i1);
+    a_row[col] = lut[i0];
+    a_row[col + 1] = lut[i1];
   }
 }
 
@@ -59,8 +69,9 @@ template <bool kWithB>
 void labelRowPerMacropixel(const std::uint8_t* lut, const std::uint8_t* src, int a_width,
                            std::uint8_t* a_row, std::uint8_t* b_row, int b_width) {
   for (int col = 0; col < a_width; ++col) {
-    const std::uint8_t* p = src + col * 4;
-    a_row[col] = lut[yIndex(p[0]) | uvIndex(p[1], p[3])];
+    std::uint32_t i0, i1;
+    macropixelIndices(loadWord(src + col * 4), i0, i1);
+    a_row[col] = lut[i0];
   }
   if constexpr (!kWithB) return;
   for (int bc = 0; bc < b_width; ++bc) {

@@ -3,6 +3,7 @@
 #include "turf/perception/occupancy_grid.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <stdexcept>
 
 namespace turf::perception {
@@ -29,14 +30,12 @@ OccupancyGrid::OccupancyGrid(const OccupancyGridParams& params) : params_(params
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_;
   log_odds_.assign(n, prior_);
   observed_stamp_.assign(n, 0);
-  hit_stamp_.assign(n, 0);
   scratch_.assign(n, prior_);
 }
 
 void OccupancyGrid::reset() {
   std::fill(log_odds_.begin(), log_odds_.end(), prior_);
   std::fill(observed_stamp_.begin(), observed_stamp_.end(), 0u);
-  std::fill(hit_stamp_.begin(), hit_stamp_.end(), 0u);
   scan_id_ = 0;
   has_stamp_ = false;
   body_in_grid_ = {};
@@ -83,35 +82,80 @@ bool OccupancyGrid::occupiedAt(const Eigen::Vector2d& point_in_body) const {
 }
 
 void OccupancyGrid::markHit(std::size_t i) {
-  if (hit_stamp_[i] == scan_id_) return;
-  // hits are traced before misses, so a cell hit in this scan is never also missed
+  // hits are traced before misses, so a cell observed in this scan was hit already
+  if (observed_stamp_[i] == scan_id_) return;
   float& l = log_odds_[i];
   l = std::min(static_cast<float>(params_.max_log_odds), l + static_cast<float>(params_.hit_log_odds));
-  hit_stamp_[i] = scan_id_;
   observed_stamp_[i] = scan_id_;
   ++stats_.hit_cells;
 }
 
-void OccupancyGrid::markMiss(std::size_t i) {
-  if (observed_stamp_[i] == scan_id_) return;
-  float& l = log_odds_[i];
-  l = std::max(static_cast<float>(params_.min_log_odds), l + static_cast<float>(params_.miss_log_odds));
-  observed_stamp_[i] = scan_id_;
-  ++stats_.miss_cells;
-}
-
 void OccupancyGrid::traceMisses(const Eigen::Vector2f& from, const Eigen::Vector2f& to) {
-  // samples every half cell; consecutive samples in one cell are skipped by the stamps
-  const Eigen::Vector2f d = to - from;
-  const float len = d.norm();
-  const float step = static_cast<float>(0.5 * params_.cell_size_m);
-  const int n = static_cast<int>(len / step) + 1;
-  const Eigen::Vector2f inc = n > 1 ? Eigen::Vector2f(d / static_cast<float>(n - 1)) : Eigen::Vector2f::Zero();
-  Eigen::Vector2f p = from;
-  for (int k = 0; k < n; ++k, p += inc) {
-    int ix, iy;
-    if (gridCell(p.x(), p.y(), ix, iy)) markMiss(index(ix, iy));
+  // to continuous cell coordinates
+  const float inv = static_cast<float>(1.0 / params_.cell_size_m);
+  const float ox = static_cast<float>(params_.backward_m), oy = static_cast<float>(params_.side_m);
+  float ax = (from.x() + ox) * inv, ay = (from.y() + oy) * inv;
+  const float dx = (to.x() + ox) * inv - ax, dy = (to.y() + oy) * inv - ay;
+
+  // clip the segment to the window (Liang-Barsky)
+  float t0 = 0.0f, t1 = 1.0f;
+  const auto clip = [&](float p, float q) {
+    if (p == 0.0f) return q >= 0.0f;
+    const float r = q / p;
+    if (p < 0.0f) {
+      if (r > t1) return false;
+      t0 = std::max(t0, r);
+    } else {
+      if (r < t0) return false;
+      t1 = std::min(t1, r);
+    }
+    return true;
+  };
+  const float hx = static_cast<float>(nx_) - 1e-3f, hy = static_cast<float>(ny_) - 1e-3f;
+  if (!clip(-dx, ax) || !clip(dx, hx - ax) || !clip(-dy, ay) || !clip(dy, hy - ay)) return;
+  if (t0 > t1) return;
+  const float bx = ax + t1 * dx, by = ay + t1 * dy;
+  ax += t0 * dx;
+  ay += t0 * dy;
+
+  // grid traversal visiting every cell the segment crosses once (Amanatides & Woo 1987)
+  int ix = static_cast<int>(ax), iy = static_cast<int>(ay);
+  const int ex = static_cast<int>(bx), ey = static_cast<int>(by);
+  const int sx = dx > 0.0f ? 1 : -1, sy = dy > 0.0f ? 1 : -1;
+  constexpr float kBig = 1e30f;
+  const float tdx = dx != 0.0f ? std::abs(1.0f / dx) : kBig;
+  const float tdy = dy != 0.0f ? std::abs(1.0f / dy) : kBig;
+  float tmx = dx != 0.0f ? ((sx > 0 ? ix + 1 - ax : ax - ix) * tdx) : kBig;
+  float tmy = dy != 0.0f ? ((sy > 0 ? iy + 1 - ay : ay - iy) * tdy) : kBig;
+  const int max_steps = std::abs(ex - ix) + std::abs(ey - iy);
+  // hot loop: everything in locals (the stores to the cells could alias members)
+  float* const cells = log_odds_.data();
+  std::uint32_t* const seen = observed_stamp_.data();
+  const std::uint32_t id = scan_id_;
+  const float miss = static_cast<float>(params_.miss_log_odds);
+  const float floor_l = static_cast<float>(params_.min_log_odds);
+  const int nx = nx_, ny = ny_;
+  int misses = 0;
+  for (int k = 0;; ++k) {
+    const std::size_t i = static_cast<std::size_t>(iy) * nx + ix;
+    if (seen[i] != id) {
+      seen[i] = id;
+      cells[i] = std::max(floor_l, cells[i] + miss);
+      ++misses;
+    }
+    if (k == max_steps) break;
+    // branch-free step (the x-or-y choice is unpredictable)
+    const bool step_x = tmx < tmy;
+    ix += step_x ? sx : 0;
+    iy += step_x ? 0 : sy;
+    tmx += step_x ? tdx : 0.0f;
+    tmy += step_x ? 0.0f : tdy;
+    if (static_cast<unsigned>(ix) >= static_cast<unsigned>(nx) ||
+        static_cast<unsigned>(iy) >= static_cast<unsigned>(ny)) {
+      break;
+    }
   }
+  stats_.miss_cells += misses;
 }
 
 void OccupancyGrid::traceHits(const Eigen::Vector2f& from, const Eigen::Vector2f& dir) {
@@ -133,8 +177,15 @@ void OccupancyGrid::decayUnobserved(double dt_s) {
   const std::uint32_t* seen = observed_stamp_.data();
   const float prior = prior_;
   const std::uint32_t id = scan_id_;
+  // written with bit masks so the compiler vectorises it; differences below 1e-4 snap to the
+  // prior so decaying cells never become denormal floats
   for (std::size_t i = 0; i < n; ++i) {
-    if (seen[i] != id) l[i] = prior + (l[i] - prior) * keep;
+    const float diff = (l[i] - prior) * keep;
+    const float decayed = prior + (std::abs(diff) < 1e-4f ? 0.0f : diff);
+    const std::uint32_t keep_mask = 0u - static_cast<std::uint32_t>(seen[i] == id);
+    const std::uint32_t bits = (std::bit_cast<std::uint32_t>(l[i]) & keep_mask) |
+                               (std::bit_cast<std::uint32_t>(decayed) & ~keep_mask);
+    l[i] = std::bit_cast<float>(bits);
   }
 }
 
@@ -142,7 +193,6 @@ IntegrateStats OccupancyGrid::integrate(const GroundScan& scan, double stamp_s) 
   ++scan_id_;
   if (scan_id_ == 0) {  // wrapped: clear the stamps once every 2^32 scans
     std::fill(observed_stamp_.begin(), observed_stamp_.end(), 0u);
-    std::fill(hit_stamp_.begin(), hit_stamp_.end(), 0u);
     scan_id_ = 1;
   }
   stats_ = {};
@@ -196,35 +246,49 @@ void OccupancyGrid::applyOdometry(const hal::Pose2& delta) {
 }
 
 void OccupancyGrid::recentre() {
-  // new anchor = current body frame; sample the old grid at each new cell centre (bilinear)
+  // new anchor = current body frame; sample the old grid at each new cell centre (bilinear).
+  // Old continuous cell coordinates (centres at integers) are affine in the new cell indices.
   const hal::Pose2 T = body_in_grid_;  // new anchor in old anchor
   const double cs = params_.cell_size_m;
-  const double inv = 1.0 / cs;
   const double c = std::cos(T.heading_rad), s = std::sin(T.heading_rad);
-  const auto sample = [&](double gx, double gy) -> float {
-    // continuous cell coordinates with centres at integers
-    const double fx = (gx + params_.backward_m) * inv - 0.5;
-    const double fy = (gy + params_.side_m) * inv - 0.5;
-    const int x0 = static_cast<int>(std::floor(fx));
-    const int y0 = static_cast<int>(std::floor(fy));
-    const float ax = static_cast<float>(fx - x0), ay = static_cast<float>(fy - y0);
-    const auto at = [&](int x, int y) -> float {
-      return (x < 0 || y < 0 || x >= nx_ || y >= ny_) ? prior_ : log_odds_[index(x, y)];
-    };
-    const float top = at(x0, y0) * (1 - ax) + at(x0 + 1, y0) * ax;
-    const float bottom = at(x0, y0 + 1) * (1 - ax) + at(x0 + 1, y0 + 1) * ax;
-    return top * (1 - ay) + bottom * ay;
+  // new cell (0, 0) centre, in old continuous cell coordinates
+  const Eigen::Vector2d p00 = cellCentreInGrid(0, 0);
+  const double gx = T.x_m + c * p00.x() - s * p00.y(), gy = T.y_m + s * p00.x() + c * p00.y();
+  const double fx00 = (gx + params_.backward_m) / cs - 0.5, fy00 = (gy + params_.side_m) / cs - 0.5;
+  const float* old = log_odds_.data();
+  const float prior = prior_;
+  const auto at = [&](int x, int y) -> float {
+    return (x < 0 || y < 0 || x >= nx_ || y >= ny_) ? prior : old[index(x, y)];
   };
   for (int iy = 0; iy < ny_; ++iy) {
-    for (int ix = 0; ix < nx_; ++ix) {
-      const Eigen::Vector2d p = cellCentreInGrid(ix, iy);  // in the new anchor
-      scratch_[index(ix, iy)] = sample(T.x_m + c * p.x() - s * p.y(), T.y_m + s * p.x() + c * p.y());
+    // stepping ix by one moves (c, s) cells in the old grid, iy by one (-s, c)
+    double fx = fx00 - s * iy, fy = fy00 + c * iy;
+    float* out = scratch_.data() + index(0, iy);
+    for (int ix = 0; ix < nx_; ++ix, fx += c, fy += s) {
+      const double flx = std::floor(fx), fly = std::floor(fy);
+      const int x0 = static_cast<int>(flx), y0 = static_cast<int>(fly);
+      const float ax = static_cast<float>(fx - flx), ay = static_cast<float>(fy - fly);
+      float v00, v10, v01, v11;
+      if (x0 >= 0 && y0 >= 0 && x0 + 1 < nx_ && y0 + 1 < ny_) {
+        const float* q = old + index(x0, y0);
+        v00 = q[0];
+        v10 = q[1];
+        v01 = q[nx_];
+        v11 = q[nx_ + 1];
+      } else {
+        v00 = at(x0, y0);
+        v10 = at(x0 + 1, y0);
+        v01 = at(x0, y0 + 1);
+        v11 = at(x0 + 1, y0 + 1);
+      }
+      const float top = v00 + (v10 - v00) * ax;
+      const float bottom = v01 + (v11 - v01) * ax;
+      out[ix] = top + (bottom - top) * ay;
     }
   }
   log_odds_.swap(scratch_);
-  // stamps belong to old cells; a new scan id makes them stale
+  // stamps belong to the old cells
   std::fill(observed_stamp_.begin(), observed_stamp_.end(), 0u);
-  std::fill(hit_stamp_.begin(), hit_stamp_.end(), 0u);
   body_in_grid_ = {};
 }
 

@@ -107,7 +107,6 @@ class OccupancyGrid {
   bool gridCell(float gx, float gy, int& ix, int& iy) const;
   Eigen::Vector2d cellCentreInGrid(int ix, int iy) const;
   void markHit(std::size_t i);
-  void markMiss(std::size_t i);
   void traceMisses(const Eigen::Vector2f& from_grid, const Eigen::Vector2f& to_grid);
   void traceHits(const Eigen::Vector2f& from_grid, const Eigen::Vector2f& dir_grid);
   void decayUnobserved(double dt_s);
@@ -118,7 +117,6 @@ class OccupancyGrid {
   float prior_ = 0.0f;
   std::vector<float> log_odds_;
   std::vector<std::uint32_t> observed_stamp_;  // scan id of the last hit or miss
-  std::vector<std::uint32_t> hit_stamp_;       // scan id of the last hit
   std::vector<float> scratch_;                 // resampling buffer
   std::uint32_t scan_id_ = 0;
   double last_stamp_s_ = 0.0;
