@@ -119,9 +119,12 @@ TEST(OccupancyGrid, ObservedCellsDoNotDecay) {
   OccupancyGrid g(p);
   g.integrate(hitAt({0.81f, 0.01f}), 0.0);
   g.integrate(hitAt({0.41f, 0.01f}), 0.0);
-  g.integrate(hitAt({0.81f, 0.01f}), 10.0);  // observed again; the other one was not
+  g.integrate(hitAt({0.81f, 0.01f}), 2.0);  // observed again; the other one was not
   EXPECT_NEAR(g.logOddsAt({0.81, 0.01}), 1.7, 1e-5);
-  EXPECT_NEAR(g.logOddsAt({0.41, 0.01}), 0.85 * std::exp(-10.0), 1e-5);
+  EXPECT_NEAR(g.logOddsAt({0.41, 0.01}), 0.85 * std::exp(-2.0), 1e-5);
+  // far decayed cells snap exactly to the prior (no denormal floats)
+  g.integrate(GroundScan{}, 30.0);
+  EXPECT_EQ(g.logOddsAt({0.41, 0.01}), 0.0);
 }
 
 /// Grid with a block of occupied cells around `p` (5 hits each, 3x3 cells).
