@@ -125,9 +125,10 @@ IoResult FdTransport::readSome(std::span<std::uint8_t> out, Nanos deadline) {
   for (;;) {
     const ssize_t n = ::read(fd_, out.data(), out.size());
     if (n > 0) return {IoStatus::Ok, static_cast<std::size_t>(n), {}};
-    if (n == 0) return {IoStatus::Closed, 0, "end of file on " + label_};
-    if (errno == EIO) return {IoStatus::Closed, 0, "hang-up on " + label_};
-    if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)
+    // A raw tty with VMIN = VTIME = 0 returns 0 when it has no data (not only at EOF), so 0 and
+    // EAGAIN both mean "wait"; a real hang-up shows as EIO or as POLLHUP below.
+    if (n < 0 && errno == EIO) return {IoStatus::Closed, 0, "hang-up on " + label_};
+    if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)
       return {IoStatus::Error, 0, errnoText("read")};
     short rev = 0;
     const int r = waitFor(fd_, POLLIN, deadline, clock_, &rev);

@@ -53,6 +53,7 @@ StopSignal::StopSignal() {
 StopSignal::~StopSignal() {
   std::lock_guard lock(g_mutex);
   if (--g_instances > 0) return;
+  g_signal.store(0);  // the next owner starts clean
   sigaction(SIGINT, &g_old_int, nullptr);
   sigaction(SIGTERM, &g_old_term, nullptr);
   const int w = g_pipe_write.exchange(-1);

@@ -17,7 +17,7 @@ class StopSignal {
   StopSignal(const StopSignal&) = delete;
   StopSignal& operator=(const StopSignal&) = delete;
 
-  /// True once SIGINT/SIGTERM arrived (since the first instance) or request() was called here.
+  /// True once SIGINT/SIGTERM arrived (while an instance existed) or request() was called here.
   bool requested() const;
   /// The signal received (0 when none, or only request() was called).
   int signalNumber() const;
