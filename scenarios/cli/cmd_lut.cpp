@@ -1,0 +1,309 @@
+// `turf lut ...`: colour-table tools around perception's trainer (paper sec. III.A, Fig. 3).
+//   turf lut train --frame F.png [--frame G.yuyv --size 320x240] --clicks clicks.csv --out lut.raw
+//   turf lut info lut.raw
+//   turf lut label --lut lut.raw --frame F.png --out labels.png
+// Clicks file, CSV (`frame,x,y,class,sign`, '#' comments, optional header) or YAML (a list of
+// {frame, x, y, class, positive}); `frame` is a 0-based index into the --frame list or one of
+// its file names; class is a colour-class name (green/field, white/line, orange/ball, goal,
+// robot, obstacle); sign is +/- or positive/negative. Clicks are applied in file order and the
+// table is rebuilt after each, exactly as the interactive tool does.
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "turf/hal/yuyv.hpp"
+#include "turf/perception/color_table.hpp"
+#include "turf/perception/color_training.hpp"
+#include "turf/perception/label_image.hpp"
+#include "turf/scenarios/yaml_reader.hpp"
+
+namespace turf::cli {
+
+/// Registers `turf lut train|info|label`.
+void addLutCommands(CLI::App& app);
+
+namespace {
+
+using perception::ColorTable;
+using scenarios::ConfigError;
+
+/// One training click.
+struct Click {
+  int frame = 0;
+  int x = 0, y = 0;
+  std::uint8_t class_bit = 0;
+  bool positive = true;
+  std::string where;  // file:line for messages
+};
+
+/// Parses "320x240".
+void parseSize(const std::string& text, int& w, int& h) {
+  char x = 0;
+  std::istringstream in(text);
+  if (!(in >> w >> x >> h) || x != 'x' || w <= 0 || h <= 0 || w % 2 != 0) {
+    throw ConfigError("--size '" + text + "': expected WIDTHxHEIGHT with an even width");
+  }
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// Loads a frame: raw YUYV (.yuyv/.yuv, needs the size) or any image OpenCV reads (as RGB).
+hal::CameraFrame loadFrame(const std::string& path, const std::string& size) {
+  hal::CameraFrame f;
+  if (endsWith(path, ".yuyv") || endsWith(path, ".yuv")) {
+    if (size.empty()) throw ConfigError(path + ": raw YUYV frames need --size WIDTHxHEIGHT");
+    parseSize(size, f.width, f.height);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ConfigError(path + ": cannot open frame");
+    f.yuyv.assign(std::istreambuf_iterator<char>(in), {});
+    if (!f.wellFormed()) {
+      throw ConfigError(path + ": " + std::to_string(f.yuyv.size()) + " bytes, expected " +
+                        std::to_string(f.width * f.height * 2) + " for " + size + " YUYV");
+    }
+    return f;
+  }
+  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
+  if (bgr.empty()) throw ConfigError(path + ": cannot read image");
+  if (bgr.cols % 2 != 0) throw ConfigError(path + ": image width must be even for YUYV");
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  f.width = rgb.cols;
+  f.height = rgb.rows;
+  const std::span<const std::uint8_t> bytes(rgb.ptr<std::uint8_t>(), rgb.total() * 3);
+  f.yuyv = hal::rgbToYuyv(bytes, f.width, f.height);
+  return f;
+}
+
+int frameIndex(const std::string& token, const std::vector<std::string>& frames,
+               const std::string& where) {
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (frames[i] == token) return static_cast<int>(i);
+  }
+  try {
+    std::size_t used = 0;
+    const int i = std::stoi(token, &used);
+    if (used == token.size() && i >= 0 && i < static_cast<int>(frames.size())) return i;
+  } catch (const std::exception&) {
+  }
+  throw ConfigError(where + ": frame '" + token + "' is neither an index below " +
+                    std::to_string(frames.size()) + " nor one of the --frame files");
+}
+
+std::uint8_t classBit(const std::string& name, const std::string& where) {
+  const std::uint8_t bit = perception::color::bitFromName(name);
+  if (bit == 0) {
+    throw ConfigError(where + ": unknown class '" + name +
+                      "' (known: green, white, orange, goal, robot, obstacle)");
+  }
+  return bit;
+}
+
+bool parseSign(const std::string& s, const std::string& where) {
+  if (s == "+" || s == "positive" || s == "pos" || s == "1" || s == "true") return true;
+  if (s == "-" || s == "negative" || s == "neg" || s == "0" || s == "false") return false;
+  throw ConfigError(where + ": sign '" + s + "' is not +/- or positive/negative");
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+int parseInt(const std::string& s, const std::string& what, const std::string& where) {
+  try {
+    std::size_t used = 0;
+    const int v = std::stoi(s, &used);
+    if (used == s.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw ConfigError(where + ": " + what + " '" + s + "' is not an integer");
+}
+
+std::vector<Click> readCsvClicks(const std::string& path, const std::vector<std::string>& frames) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open clicks file");
+  std::vector<Click> clicks;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const std::string where = path + ":" + std::to_string(n);
+    line = trim(line);
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(trim(cell));
+    if (f.size() == 5 && f[0] == "frame") continue;  // header
+    if (f.size() != 5) throw ConfigError(where + ": expected 5 fields frame,x,y,class,sign");
+    Click c;
+    c.where = where;
+    c.frame = frameIndex(f[0], frames, where);
+    c.x = parseInt(f[1], "x", where);
+    c.y = parseInt(f[2], "y", where);
+    c.class_bit = classBit(f[3], where);
+    c.positive = parseSign(f[4], where);
+    clicks.push_back(c);
+  }
+  return clicks;
+}
+
+std::vector<Click> readYamlClicks(const std::string& path, const std::vector<std::string>& frames) {
+  const YAML::Node root = scenarios::loadYamlFile(path);
+  if (!root.IsSequence()) throw ConfigError(path + ": expected a list of clicks");
+  std::vector<Click> clicks;
+  int k = 0;
+  for (const YAML::Node& node : root) {
+    if (!node.IsMap()) {
+      throw ConfigError(path + ":" + std::to_string(node.Mark().line + 1) +
+                        ": each click is a mapping {frame, x, y, class, positive}");
+    }
+    scenarios::Reader r(node, path, "[" + std::to_string(k++) + "]");
+    Click c;
+    c.where = r.where(node);
+    c.frame = frameIndex(r.required<std::string>("frame"), frames, c.where);
+    c.x = r.required<int>("x");
+    c.y = r.required<int>("y");
+    c.class_bit = classBit(r.required<std::string>("class"), c.where);
+    c.positive = r.optional<bool>("positive", true);
+    r.finish();
+    clicks.push_back(c);
+  }
+  return clicks;
+}
+
+struct TrainArgs {
+  std::vector<std::string> frames;
+  std::string size;
+  std::string clicks;
+  std::string out;
+  int threshold = 14;
+};
+
+void train(const TrainArgs& a) {
+  std::vector<hal::CameraFrame> frames;
+  for (const auto& f : a.frames) frames.push_back(loadFrame(f, a.size));
+  const bool yaml = endsWith(a.clicks, ".yaml") || endsWith(a.clicks, ".yml");
+  const auto clicks = yaml ? readYamlClicks(a.clicks, a.frames) : readCsvClicks(a.clicks, a.frames);
+  if (clicks.empty()) throw ConfigError(a.clicks + ": no clicks");
+
+  perception::ColorTrainingParams params;
+  params.threshold = a.threshold;
+  perception::ColorTrainer trainer(params);
+  for (const Click& c : clicks) {
+    const hal::CameraFrame& f = frames[c.frame];
+    if (c.x < 0 || c.y < 0 || c.x >= f.width || c.y >= f.height) {
+      throw ConfigError(c.where + ": click (" + std::to_string(c.x) + ", " + std::to_string(c.y) +
+                        ") outside the " + std::to_string(f.width) + "x" +
+                        std::to_string(f.height) + " frame");
+    }
+    const int n = trainer.addClick(f, c.x, c.y, c.class_bit, c.positive);
+    std::fprintf(stderr, "turf: %s %s%s at (%d, %d) of %s: %d pixels\n", c.where.c_str(),
+                 c.positive ? "+" : "-", perception::color::nameOfBit(c.class_bit), c.x, c.y,
+                 a.frames[c.frame].c_str(), n);
+  }
+  trainer.table().save(a.out);
+  std::fprintf(stderr, "turf: wrote %s (%zu clicks, threshold %d)\n", a.out.c_str(), clicks.size(),
+               a.threshold);
+}
+
+void info(const std::string& path) {
+  const ColorTable t = ColorTable::load(path);
+  std::size_t labelled = 0;
+  std::size_t per_bit[8] = {};
+  for (std::size_t i = 0; i < ColorTable::kSize; ++i) {
+    if (t[i] != 0) ++labelled;
+    for (int b = 0; b < 8; ++b) per_bit[b] += (t[i] >> b) & 1;
+  }
+  std::printf("%s: %zu of %zu entries labelled\n", path.c_str(), labelled, ColorTable::kSize);
+  for (int b = 0; b < 8; ++b) {
+    if (per_bit[b] == 0) continue;
+    std::printf("  %-8s (bit value %3u): %zu entries\n",
+                perception::color::nameOfBit(static_cast<std::uint8_t>(1u << b)), 1u << b, per_bit[b]);
+  }
+}
+
+/// Display colour of a label bitmask (first set bit wins), RGB.
+cv::Vec3b displayColour(std::uint8_t l) {
+  using namespace perception::color;
+  if (l & kOrange) return {255, 140, 0};
+  if (l & kWhite) return {255, 255, 255};
+  if (l & kGoal) return {230, 230, 0};
+  if (l & kRobot) return {40, 80, 230};
+  if (l & kGreen) return {0, 160, 0};
+  if (l & kObstacle) return {90, 90, 90};
+  return {0, 0, 0};
+}
+
+struct LabelArgs {
+  std::string lut, frame, size, out;
+};
+
+void label(const LabelArgs& a) {
+  const ColorTable t = ColorTable::load(a.lut);
+  const hal::CameraFrame f = loadFrame(a.frame, a.size);
+  perception::LabelImage la, lb;
+  perception::classify(t, f, la, lb);
+  cv::Mat img(la.height, la.width, CV_8UC3);
+  for (int r = 0; r < la.height; ++r)
+    for (int c = 0; c < la.width; ++c) {
+      const cv::Vec3b rgb = displayColour(la.at(c, r));
+      img.at<cv::Vec3b>(r, c) = {rgb[2], rgb[1], rgb[0]};
+    }
+  if (!cv::imwrite(a.out, img)) throw ConfigError(a.out + ": cannot write image");
+  std::fprintf(stderr, "turf: wrote %s (label image A, %dx%d)\n", a.out.c_str(), la.width, la.height);
+}
+
+/// Runs a command body; colour-table errors are user-input errors (exit 2 via ConfigError).
+template <class F>
+void guarded(F&& f) {
+  try {
+    f();
+  } catch (const perception::ColorTableError& e) {
+    throw ConfigError(e.what());
+  }
+}
+
+}  // namespace
+
+void addLutCommands(CLI::App& app) {
+  CLI::App* lut = app.add_subcommand("lut", "Colour lookup tables (train, inspect, apply)");
+  lut->require_subcommand(1);
+
+  auto t = std::make_shared<TrainArgs>();
+  CLI::App* train_cmd = lut->add_subcommand(
+      "train", "Train a colour table from clicks on frames (the paper's Fig. 3 tool, batch).\n"
+               "Example: turf lut train --frame f0.png --clicks clicks.csv --out sim.lut");
+  train_cmd->add_option("--frame", t->frames, "Frame file (PNG/JPEG, or raw .yuyv with --size); repeat")
+      ->required();
+  train_cmd->add_option("--size", t->size, "Size of raw YUYV frames, e.g. 320x240");
+  train_cmd->add_option("--clicks", t->clicks, "Clicks file (.csv: frame,x,y,class,sign or .yaml)")
+      ->required();
+  train_cmd->add_option("--out", t->out, "Colour table to write (262,144 bytes)")->required();
+  train_cmd->add_option("--threshold", t->threshold, "Region-grow threshold per channel")
+      ->check(CLI::Range(0, 128))
+      ->capture_default_str();
+  train_cmd->callback([t] { guarded([&] { train(*t); }); });
+
+  auto path = std::make_shared<std::string>();
+  CLI::App* info_cmd = lut->add_subcommand("info", "Print how many entries each class holds");
+  info_cmd->add_option("lut", *path, "Colour table file")->required();
+  info_cmd->callback([path] { guarded([&] { info(*path); }); });
+
+  auto l = std::make_shared<LabelArgs>();
+  CLI::App* label_cmd = lut->add_subcommand("label", "Classify one frame and save label image A as PNG");
+  label_cmd->add_option("--lut", l->lut, "Colour table file")->required();
+  label_cmd->add_option("--frame", l->frame, "Frame file (PNG/JPEG or raw .yuyv with --size)")->required();
+  label_cmd->add_option("--size", l->size, "Size of a raw YUYV frame");
+  label_cmd->add_option("--out", l->out, "PNG to write")->required();
+  label_cmd->callback([l] { guarded([&] { label(*l); }); });
+}
+
+}  // namespace turf::cli
