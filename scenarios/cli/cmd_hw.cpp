@@ -1,0 +1,211 @@
+// `turf hw scan` and `turf servo-emulator`: the Dynamixel HAL on the command line.
+// `turf hw scan --port DEV [--protocol 1|2] [--baud B]` pings every ID and lists ID, model and
+// firmware. `turf servo-emulator --pty [...]` serves an emulated bus (control tables, motion,
+// fault injection) on a new pseudo-terminal, prints its path, and runs until SIGINT/SIGTERM or
+// --duration-s. References: ROBOTIS e-Manual Protocol 1.0/2.0; docs/hardware.md.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "turf/hal/dynamixel/bus.hpp"
+#include "turf/hal/dynamixel/emulator.hpp"
+#include "turf/hal/dynamixel/posix_serial.hpp"
+#include "turf/hal/dynamixel/stop_signal.hpp"
+
+namespace turf::cli {
+namespace {
+
+namespace dxl = turf::hal::dynamixel;
+
+struct ScanArgs {
+  std::string port;
+  int protocol = 1;
+  int baud = 1'000'000;
+  std::string ids;
+  bool allow_slow_latency = false;
+};
+
+struct EmulatorArgs {
+  bool pty = false;
+  int protocol = 1;
+  int baud = 1'000'000;
+  std::string ids = "1-20";
+  std::string model;
+  bool cm730 = false;
+  std::vector<std::string> faults;
+  double duration_s = 0.0;
+  bool no_pacing = false;
+  int return_delay = 0;
+  int status_return_level = 2;
+};
+
+dxl::Protocol protocolOf(int p) { return p == 2 ? dxl::Protocol::V2 : dxl::Protocol::V1; }
+
+std::string modelName(dxl::Protocol p, std::uint16_t number) {
+  if (const dxl::ServoModel* m = dxl::findModel(p, number)) return std::string(m->name);
+  if (p == dxl::Protocol::V1 && number == dxl::Cm730Layout{}.model_number) return "CM-730";
+  return "unknown";
+}
+
+void scan(const ScanArgs& a) {
+  const dxl::Protocol p = protocolOf(a.protocol);
+  std::vector<std::uint8_t> ids;
+  if (a.ids.empty()) {
+    for (int id = 0; id <= 252; ++id) ids.push_back(static_cast<std::uint8_t>(id));
+  } else {
+    auto parsed = dxl::parseIdList(a.ids);
+    if (!parsed) throw CLI::ValidationError("--ids", parsed.error());
+    ids = parsed.value();
+  }
+  dxl::SteadyClock clock;
+  dxl::SerialOptions o;
+  o.baud_bps = a.baud;
+  o.require_low_latency = !a.allow_slow_latency;
+  auto port = dxl::SerialPort::open(a.port, o, clock);
+  if (!port) throw std::runtime_error(port.error());
+  const dxl::SerialInfo& info = port.value()->info();
+  if (!info.notes.empty()) std::fprintf(stderr, "%s", info.notes.c_str());
+  dxl::BusTiming t;
+  t.baud_bps = a.baud;
+  t.latency_allowance_us = 1000.0 * info.latency_timer_ms.value_or(1);
+  t.return_delay_us = 500.0;  // factory default Return Delay Time (250 x 2 us) must not hide servos
+  dxl::DynamixelBus bus(*port.value(), p, t);
+  std::printf("%-4s %-7s %-12s %s\n", "ID", "model#", "model", "firmware");
+  int found = 0;
+  for (std::uint8_t id : ids) {
+    auto r = bus.ping(id);
+    if (!r) continue;
+    ++found;
+    std::printf("%-4d %-7d %-12s %d\n", r->id, r->model_number,
+                modelName(p, r->model_number).c_str(), r->firmware);
+    std::fflush(stdout);
+  }
+  std::fprintf(stderr, "turf: %d device(s) on %s (protocol %d.0, %d baud, latency timer %s)\n",
+               found, a.port.c_str(), a.protocol, a.baud,
+               info.latency_timer_ms ? (std::to_string(*info.latency_timer_ms) + " ms").c_str()
+                                     : "n/a");
+  if (found == 0)
+    throw std::runtime_error("no Dynamixel answered on " + a.port +
+                             ": check power, wiring, --baud and --protocol (docs/hardware.md)");
+}
+
+void serveEmulator(const EmulatorArgs& a) {
+  if (!a.pty) throw CLI::ValidationError("--pty", "only --pty is supported: give --pty");
+  const dxl::Protocol p = protocolOf(a.protocol);
+  auto ids = dxl::parseIdList(a.ids);
+  if (!ids) throw CLI::ValidationError("--ids", ids.error());
+  const dxl::ServoModel* model =
+      a.model.empty() ? (p == dxl::Protocol::V1 ? &dxl::mx28() : &dxl::xm430W350())
+                      : dxl::findModel(a.model);
+  if (!model) throw CLI::ValidationError("--model", "unknown model '" + a.model + "' (MX-28, XM430-W350)");
+  if (model->protocol != p)
+    throw CLI::ValidationError("--model", std::string(model->name) + " does not speak protocol " +
+                                              std::to_string(a.protocol) + ".0");
+  if (a.cm730 && p != dxl::Protocol::V1)
+    throw CLI::ValidationError("--cm730", "the CM-730 speaks protocol 1.0 only");
+  dxl::EmulatorConfig c;
+  c.protocol = p;
+  c.baud_bps = a.baud;
+  c.pace_wire_time = !a.no_pacing;
+  c.cm730 = a.cm730;
+  c.return_delay_value = static_cast<std::uint8_t>(a.return_delay);
+  c.status_return_level = static_cast<std::uint8_t>(a.status_return_level);
+  std::vector<std::uint8_t> servo_ids;
+  for (std::uint8_t id : ids.value())
+    if (!(a.cm730 && id == dxl::Cm730Layout{}.id)) servo_ids.push_back(id);
+  dxl::ServoBusEmulator emu(c, dxl::ServoBusEmulator::uniform(servo_ids, *model));
+  for (const std::string& f : a.faults) {
+    auto spec = dxl::parseFaultSpec(f);
+    if (!spec) throw CLI::ValidationError("--fault", spec.error());
+    emu.addFault(spec.value());
+  }
+  dxl::StopSignal stop;
+  dxl::SteadyClock clock;
+  auto master = dxl::PtyMaster::open(clock);
+  if (!master) throw std::runtime_error(master.error());
+  std::printf("%s\n", master.value()->slavePath().c_str());
+  std::fflush(stdout);
+  std::fprintf(stderr,
+               "turf: emulating %zu x %s%s (protocol %d.0, %d baud%s) on %s; Ctrl-C to stop\n",
+               servo_ids.size(), std::string(model->name).c_str(), a.cm730 ? " + CM-730" : "",
+               a.protocol, a.baud, a.no_pacing ? ", unpaced" : "",
+               master.value()->slavePath().c_str());
+  dxl::EmulatorServer server(emu, *master.value());
+  const dxl::Nanos until = a.duration_s > 0 ? clock.now() + dxl::secondsToNanos(a.duration_s)
+                                            : dxl::Nanos::max();
+  auto r = server.serve([&] { return stop.requested(); }, until);
+  const dxl::EmulatorCounters n = emu.counters();
+  std::fprintf(stderr, "turf: served %llu instructions, %llu replies, %llu faults applied, "
+               "%llu bad bytes\n",
+               static_cast<unsigned long long>(n.instructions),
+               static_cast<unsigned long long>(n.replies),
+               static_cast<unsigned long long>(n.faults_applied),
+               static_cast<unsigned long long>(n.bad_bytes));
+  if (!r) throw std::runtime_error(r.error());
+}
+
+void addScan(CLI::App& hw) {
+  auto a = std::make_shared<ScanArgs>();
+  CLI::App* cmd = hw.add_subcommand(
+      "scan", "Ping every ID on a Dynamixel bus and list ID, model and firmware.\n"
+              "Example: turf hw scan --port /dev/ttyUSB0 --protocol 1 --baud 1000000");
+  cmd->add_option("--port", a->port, "Serial device (/dev/ttyUSB0, /dev/serial/by-id/..., a pty)")
+      ->required();
+  cmd->add_option("--protocol", a->protocol, "Dynamixel protocol: 1 (MX-28, CM-730) or 2 (X series)")
+      ->check(CLI::IsMember({1, 2}))
+      ->capture_default_str();
+  cmd->add_option("--baud", a->baud, "Line rate in bit/s (custom rates use termios2)")
+      ->check(CLI::Range(9600, 10'500'000))
+      ->capture_default_str();
+  cmd->add_option("--ids", a->ids, "IDs to ping, e.g. 1-20,200 (default 0-252)");
+  cmd->add_flag("--allow-slow-latency", a->allow_slow_latency,
+                "Scan even if the FTDI latency timer is above 1 ms (warn instead of refusing)");
+  cmd->callback([a] { scan(*a); });
+}
+
+void addEmulator(CLI::App& app) {
+  auto a = std::make_shared<EmulatorArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "servo-emulator",
+      "Serve an emulated Dynamixel bus on a new pseudo-terminal and print its path.\n"
+      "Example: turf servo-emulator --pty --protocol 1 --ids 1-20 --cm730 --fault no-reply:7\n"
+      "Faults (repeatable --fault KIND[:ID[:VALUE]]): no-reply, late[:ID[:SECONDS]], bad-crc, "
+      "truncated, wrong-id, garbage, error[:ID[:BYTE]], missing");
+  cmd->add_flag("--pty", a->pty, "Serve on a new pseudo-terminal (required)");
+  cmd->add_option("--protocol", a->protocol, "Dynamixel protocol: 1 or 2")
+      ->check(CLI::IsMember({1, 2}))
+      ->capture_default_str();
+  cmd->add_option("--ids", a->ids, "Servo IDs, e.g. 1-20 or 1,3,5-7")->capture_default_str();
+  cmd->add_option("--model", a->model, "Servo model: MX-28 (protocol 1) or XM430-W350 (protocol 2)");
+  cmd->add_flag("--cm730", a->cm730, "Also emulate a DARwIn-OP CM-730 (ID 200: DXL power, IMU)");
+  cmd->add_option("--baud", a->baud, "Line rate used to pace replies, bit/s")
+      ->check(CLI::Range(9600, 10'500'000))
+      ->capture_default_str();
+  cmd->add_flag("--no-pacing", a->no_pacing, "Answer at once instead of at wire speed");
+  cmd->add_option("--return-delay", a->return_delay, "Return Delay Time of every servo (x 2 us)")
+      ->check(CLI::Range(0, 254))
+      ->capture_default_str();
+  cmd->add_option("--status-return-level", a->status_return_level, "0, 1 or 2")
+      ->check(CLI::Range(0, 2))
+      ->capture_default_str();
+  cmd->add_option("--fault", a->faults, "Inject a fault (repeatable), e.g. late:5:0.03");
+  cmd->add_option("--duration-s", a->duration_s, "Stop after this many seconds (default: until Ctrl-C)")
+      ->check(CLI::Range(0.0, 1e7));
+  cmd->callback([a] { serveEmulator(*a); });
+}
+
+}  // namespace
+
+/// Registers `turf hw scan` and `turf servo-emulator` (call once from main()).
+void addHwCommands(CLI::App& app) {
+  CLI::App* hw = app.add_subcommand("hw", "Hardware: the Dynamixel servo bus (see docs/hardware.md)");
+  hw->require_subcommand(1);
+  addScan(*hw);
+  addEmulator(app);
+}
+
+}  // namespace turf::cli
