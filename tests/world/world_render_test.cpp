@@ -156,5 +156,18 @@ TEST(WorldRender, CameraFrameColoursSurviveYuyv) {
   EXPECT_LT(post.y, 50);     // dark
 }
 
+TEST(WorldRender, HalFrameEqualsRenderedImageInYuyv) {
+  auto world = postAheadWorld();
+  hal::Robot& robot = world->robot(0);
+  std::optional<hal::CameraFrame> frame;
+  for (int k = 0; k < 5 && !frame; ++k) {
+    world->step();
+    frame = robot.read().camera;
+  }
+  ASSERT_TRUE(frame.has_value());
+  const RgbImage img = world->renderCamera(0);  // same state as the frame
+  EXPECT_TRUE(frame->yuyv == hal::rgbToYuyv(img.rgb, img.width, img.height));
+}
+
 }  // namespace
 }  // namespace turf::world

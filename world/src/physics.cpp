@@ -4,7 +4,9 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <optional>
 #include <set>
+#include <utility>
 
 namespace turf::world::detail {
 namespace {
@@ -12,9 +14,11 @@ namespace {
 /// What a collision object is (stored in its user index; user index 2/3 = a/b below).
 enum class Body : int { Ground = 1, Solid = 2, Ball = 3, Link = 4 };
 
-/// Broadphase group of the ground plane: the ball collides with it, nothing else does,
-/// and contact queries skip it.
+/// Broadphase group of the ground plane: only the ball collides with it.
 constexpr int kGroundGroup = 64;
+/// Broadphase group of robot links: they pair with everything but the ground (the filter
+/// below drops pairs of links of the same robot).
+constexpr int kLinkGroup = 128;
 
 btVector3 toBt(const Eigen::Vector3d& v) { return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())}; }
 Eigen::Vector3d fromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
@@ -42,22 +46,23 @@ void tag(btCollisionObject& o, Body kind, int a, int b) {
   o.setUserIndex3(b);
 }
 
-/// Collects touching pairs reported by contactTest of one query object.
-struct TouchCollector : btCollisionWorld::ContactResultCallback {
-  const btCollisionObject* self = nullptr;
-  std::vector<std::pair<const btCollisionObject*, Eigen::Vector3d>> hits;
-
-  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
-                           const btCollisionObjectWrapper* w1, int, int) override {
-    if (cp.getDistance() > btScalar(Physics::kTouchDistance_m)) return 0;
-    const btCollisionObject* o0 = w0->getCollisionObject();
-    const btCollisionObject* other = o0 == self ? w1->getCollisionObject() : o0;
-    const Eigen::Vector3d point =
-        0.5 * (fromBt(cp.getPositionWorldOnA()) + fromBt(cp.getPositionWorldOnB()));
-    hits.emplace_back(other, point);
-    return 0;
+/// Broadphase filter: group/mask test as Bullet's default, minus pairs of links of one robot.
+/// Kinematic-static and kinematic-kinematic pairs then get manifolds (for contact events);
+/// Bullet's dispatcher gives them no response, since both bodies have infinite mass.
+struct PairFilter : btOverlapFilterCallback {
+  bool needBroadphaseCollision(btBroadphaseProxy* p0, btBroadphaseProxy* p1) const override {
+    const bool collides = (p0->m_collisionFilterGroup & p1->m_collisionFilterMask) != 0 &&
+                          (p1->m_collisionFilterGroup & p0->m_collisionFilterMask) != 0;
+    if (!collides) return false;
+    const auto* o0 = static_cast<const btCollisionObject*>(p0->m_clientObject);
+    const auto* o1 = static_cast<const btCollisionObject*>(p1->m_clientObject);
+    const bool both_links = o0->getUserIndex() == static_cast<int>(Body::Link) &&
+                            o1->getUserIndex() == static_cast<int>(Body::Link);
+    return !(both_links && o0->getUserIndex2() == o1->getUserIndex2());
   }
 };
+
+Body kindOf(const btCollisionObject& o) { return static_cast<Body>(o.getUserIndex()); }
 
 }  // namespace
 
@@ -67,6 +72,7 @@ struct Physics::Impl {
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  PairFilter filter;
 
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> bodies;  // removed from the world in ~Impl
@@ -74,7 +80,7 @@ struct Physics::Impl {
   btRigidBody* ball = nullptr;
   std::vector<std::array<btRigidBody*, hal::kLinkCount>> links;  // per robot
   std::vector<hal::LinkPoses> link_poses;                        // current, per robot
-  std::set<Touch> ball_touches;  // ball contacts Bullet made during the substeps of a tick
+  std::set<Touch> touches;  // pairs that touched at any substep of the last tick
 
   ~Impl() {
     for (auto it = bodies.rbegin(); it != bodies.rend(); ++it) world.removeRigidBody(it->get());
@@ -142,95 +148,72 @@ struct Physics::Impl {
       b->setFriction(0.5);
       b->setRestitution(0.2);
       tag(*b, Body::Link, robot, l);
-      world.addRigidBody(b);
+      world.addRigidBody(b, kLinkGroup, btBroadphaseProxy::AllFilter);
       ids[l] = b;
     }
     links.push_back(ids);
     link_poses.push_back(poses);
   }
 
-  /// Classifies a hit of robot `robot`'s link; false when it is not an event pair.
-  bool linkTouch(int robot, const btCollisionObject& other, Touch& t) const {
+  /// A solid touched by robot `robot`'s link.
+  Touch linkSolid(int robot, const btCollisionObject& solid) const {
+    const StaticSolid& s = solids[solid.getUserIndex2()];
+    Touch t;
     t.robot = robot;
-    switch (static_cast<Body>(other.getUserIndex())) {
-      case Body::Solid: {
-        const StaticSolid& s = solids[other.getUserIndex2()];
-        t.other = s.index;
-        if (s.kind == SolidKind::SoccerGoal) {
-          t.kind = ContactKind::RobotGoal;
-        } else {
-          t.kind = s.material.label == TruthLabel::Goalpost ? ContactKind::RobotGoalpost
-                                                             : ContactKind::RobotPost;
-        }
-        return true;
-      }
-      case Body::Ball:
-        t.kind = ContactKind::RobotBall;
-        t.other = -1;
-        return true;
-      case Body::Link: {
-        const int r = other.getUserIndex2();
-        if (r == robot) return false;
-        t.kind = ContactKind::RobotRobot;
-        t.robot = std::min(robot, r);
-        t.other = std::max(robot, r);
-        return true;
-      }
-      default:
-        return false;
-    }
-  }
-
-  /// Classifies a hit of the ball; false when it is not an event pair.
-  bool ballTouch(const btCollisionObject& other, Touch& t) const {
-    if (static_cast<Body>(other.getUserIndex()) != Body::Solid) return false;
-    const StaticSolid& s = solids[other.getUserIndex2()];
-    t.kind = s.kind == SolidKind::SoccerGoal ? ContactKind::BallGoal : ContactKind::BallPost;
-    t.robot = -1;
     t.other = s.index;
-    return true;
-  }
-
-  /// Classifies a hit of the ball by anything (link or solid); false for non-event pairs.
-  bool ballTouchAny(const btCollisionObject& other, Touch& t) const {
-    if (static_cast<Body>(other.getUserIndex()) == Body::Link) {
-      t.kind = ContactKind::RobotBall;
-      t.robot = other.getUserIndex2();
-      t.other = -1;
-      return true;
+    if (s.kind == SolidKind::SoccerGoal) {
+      t.kind = ContactKind::RobotGoal;
+    } else {
+      t.kind = s.material.label == TruthLabel::Goalpost ? ContactKind::RobotGoalpost
+                                                         : ContactKind::RobotPost;
     }
-    return ballTouch(other, t);
+    return t;
   }
 
-  /// Records the ball's contacts from Bullet's manifolds (a fast ball may leave a pushing
-  /// foot within one tick, so the end-of-tick query alone would miss the touch).
-  void collectBallManifolds() {
-    if (!ball) return;
+  /// A solid touched by the ball.
+  Touch ballSolid(const btCollisionObject& solid) const {
+    const StaticSolid& s = solids[solid.getUserIndex2()];
+    Touch t;
+    t.kind = s.kind == SolidKind::SoccerGoal ? ContactKind::BallGoal : ContactKind::BallPost;
+    t.other = s.index;
+    return t;
+  }
+
+  /// The event pair of two touching objects, if it is one (ordered: link, ball, solid).
+  std::optional<Touch> classify(const btCollisionObject* a, const btCollisionObject* b) const {
+    if (kindOf(*a) < kindOf(*b)) std::swap(a, b);  // a: a link, else the ball, else a solid
+    if (kindOf(*a) == Body::Link) {
+      const int robot = a->getUserIndex2();
+      switch (kindOf(*b)) {
+        case Body::Solid: return linkSolid(robot, *b);
+        case Body::Ball: return Touch{ContactKind::RobotBall, robot, -1, {}};
+        case Body::Link: {
+          const int other = b->getUserIndex2();
+          if (other == robot) return std::nullopt;
+          return Touch{ContactKind::RobotRobot, std::min(robot, other), std::max(robot, other), {}};
+        }
+        default: return std::nullopt;
+      }
+    }
+    if (kindOf(*a) == Body::Ball && kindOf(*b) == Body::Solid) return ballSolid(*b);
+    return std::nullopt;
+  }
+
+  /// Adds every touching pair of Bullet's current manifolds to `touches`.
+  void collectManifolds() {
     const int n = dispatcher.getNumManifolds();
     for (int m = 0; m < n; ++m) {
       const btPersistentManifold* pm = dispatcher.getManifoldByIndexInternal(m);
-      const btCollisionObject* a = pm->getBody0();
-      const btCollisionObject* b = pm->getBody1();
-      if (a != ball && b != ball) continue;
-      const btCollisionObject* other = a == ball ? b : a;
       for (int c = 0; c < pm->getNumContacts(); ++c) {
         const btManifoldPoint& cp = pm->getContactPoint(c);
         if (cp.getDistance() > btScalar(Physics::kTouchDistance_m)) continue;
-        Touch t;
-        t.point_m = 0.5 * (fromBt(cp.getPositionWorldOnA()) + fromBt(cp.getPositionWorldOnB()));
-        if (ballTouchAny(*other, t)) ball_touches.insert(t);
+        std::optional<Touch> t = classify(pm->getBody0(), pm->getBody1());
+        if (!t) break;
+        t->point_m = 0.5 * (fromBt(cp.getPositionWorldOnA()) + fromBt(cp.getPositionWorldOnB()));
+        touches.insert(*t);  // keeps the first point of a pair
         break;
       }
     }
-  }
-
-  /// Runs contactTest for one object, skipping the ground.
-  std::vector<std::pair<const btCollisionObject*, Eigen::Vector3d>> query(btCollisionObject* o) {
-    TouchCollector c;
-    c.self = o;
-    c.m_collisionFilterMask = btBroadphaseProxy::AllFilter & ~kGroundGroup;
-    world.contactTest(o, c);
-    return std::move(c.hits);
   }
 };
 
@@ -238,6 +221,7 @@ Physics::Physics(const WorldSpec& spec, const std::vector<StaticSolid>& solids,
                  const LinkExtents& extents, const std::vector<hal::LinkPoses>& initial_links)
     : impl_(std::make_unique<Impl>()) {
   impl_->world.setGravity(btVector3(0, 0, btScalar(-9.81)));
+  impl_->world.getPairCache()->setOverlapFilterCallback(&impl_->filter);
   impl_->solids = solids;
   impl_->addGround();
   impl_->addSolids();
@@ -252,7 +236,7 @@ Physics::~Physics() = default;
 void Physics::step(double dt_s, int substeps, const std::vector<hal::LinkPoses>& links) {
   const int n = std::max(1, substeps);
   const double sub_dt_s = dt_s / n;
-  impl_->ball_touches.clear();
+  impl_->touches.clear();
   for (int k = 1; k <= n; ++k) {
     const double alpha = static_cast<double>(k) / n;
     for (std::size_t r = 0; r < impl_->links.size(); ++r) {
@@ -263,30 +247,13 @@ void Physics::step(double dt_s, int substeps, const std::vector<hal::LinkPoses>&
     }
     // maxSubSteps = 0: exactly one internal step of sub_dt_s (no time accumulator).
     impl_->world.stepSimulation(btScalar(sub_dt_s), 0, btScalar(sub_dt_s));
-    impl_->collectBallManifolds();
+    impl_->collectManifolds();
   }
   impl_->link_poses = links;
 }
 
 std::vector<Touch> Physics::touching() const {
-  std::set<Touch> found = impl_->ball_touches;  // keeps the first point seen per pair
-  for (std::size_t r = 0; r < impl_->links.size(); ++r) {
-    for (btRigidBody* link : impl_->links[r]) {
-      for (const auto& [other, point] : impl_->query(link)) {
-        Touch t;
-        t.point_m = point;
-        if (impl_->linkTouch(static_cast<int>(r), *other, t)) found.insert(t);
-      }
-    }
-  }
-  if (impl_->ball) {
-    for (const auto& [other, point] : impl_->query(impl_->ball)) {
-      Touch t;
-      t.point_m = point;
-      if (impl_->ballTouch(*other, t)) found.insert(t);
-    }
-  }
-  return {found.begin(), found.end()};
+  return {impl_->touches.begin(), impl_->touches.end()};
 }
 
 Eigen::Vector3d Physics::ballPosition() const {

@@ -1,12 +1,13 @@
 // The Bullet side of a World: ground plane, static posts and goals, the dynamic ball, and
 // one kinematic box per humanoid link. Bullet types stay in physics.cpp (pimpl).
-// Contacts: Bullet's broadphase filters out kinematic-static and kinematic-kinematic pairs,
-// so after each tick every robot link and the ball are queried with
-// btCollisionWorld::contactTest; a pair touches when its closest points are within
-// kTouchDistance_m; the ball's contacts are also taken from Bullet's manifolds after every
-// substep, so a ball kicked away within one tick still counts. The ball is pushed by the kinematic links through Bullet's normal
-// contact response; link transforms are interpolated over the fixed substeps so Bullet
-// derives their velocities from consecutive poses.
+// Contacts: Bullet's default broadphase filter drops kinematic-static and
+// kinematic-kinematic pairs, so robot links get their own group and a pair filter (all pairs
+// except the ground and links of the same robot); Bullet then keeps manifolds for them but
+// gives no response (both bodies have infinite mass). After every substep the manifolds are
+// scanned; a pair touches when a contact point is within kTouchDistance_m. The ball is pushed
+// by the kinematic links through Bullet's normal contact response; link transforms are
+// interpolated over the fixed substeps so Bullet derives their velocities from consecutive
+// poses.
 #pragma once
 
 #include <array>
@@ -53,8 +54,8 @@ class Physics {
   /// Moves the links from their current poses to `links` over `substeps` fixed substeps of
   /// dt_s / substeps each, stepping Bullet after each.
   void step(double dt_s, int substeps, const std::vector<hal::LinkPoses>& links);
-  /// Every pair that touches at the end of the last tick (ball pairs: at any substep of it),
-  /// sorted and unique by (kind, robot, other).
+  /// Every pair that touched at any substep of the last tick, sorted and unique by
+  /// (kind, robot, other).
   std::vector<Touch> touching() const;
   /// Ball centre, scenario frame (zero when there is no ball).
   Eigen::Vector3d ballPosition() const;

@@ -18,6 +18,7 @@
 #include "renderer.hpp"
 #include "scene.hpp"
 #include "sim_robot.hpp"
+#include "yuyv_packer.hpp"
 #include "turf/hal/yuyv.hpp"
 
 namespace turf::world {
@@ -74,6 +75,7 @@ struct World::Impl {
   std::vector<detail::Touch> touching;
   std::vector<ContactEvent> events;
   std::vector<std::uint8_t> rgb_scratch;
+  detail::YuyvPacker yuyv_packer;
 
   Impl(const WorldSpec& s, std::uint64_t world_seed) : spec(s), seed(world_seed) {
     if (spec.robots.empty()) throw std::invalid_argument("turf::world: a world needs a robot");
@@ -148,7 +150,7 @@ struct World::Impl {
       hal::CameraFrame frame;
       frame.width = cam.width;
       frame.height = cam.height;
-      frame.yuyv = hal::rgbToYuyv(rgb_scratch, cam.width, cam.height);
+      frame.yuyv = yuyv_packer.pack(rgb_scratch, cam.width, cam.height);
       frame.intrinsics = cam.intrinsics;
       frame.stamp_s = time();
       robots[i]->deliverFrame(std::move(frame));

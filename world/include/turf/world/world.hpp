@@ -98,10 +98,15 @@ class World {
   RobotTruth truth(int i) const;
   /// Ball centre in the scenario frame.
   Eigen::Vector3d ballPosition() const;
-  /// Contacts that began during the last step.
+  /// Contacts that began during the last step (begin-only: a pair that keeps touching is
+  /// reported again only after it separated). Pairs already touching when the world is
+  /// built are reported by the first step. Touch = closest points within 1 mm at any Bullet
+  /// substep of the step.
   const std::vector<ContactEvent>& newContacts() const;
   /// Smallest horizontal distance between humanoid `i`'s footprint and any obstacle post
-  /// surface (goalposts excluded), in m; negative when overlapping.
+  /// surface (goalposts excluded), in m; negative when overlapping. The footprint is the
+  /// union of the ground projections of all link boxes (each the convex hull of its 8
+  /// corners) that reach below the post's top; +infinity when there is no obstacle post.
   double clearanceToPosts(int i) const;
   /// Renders humanoid `i`'s head camera now as RGB (for saving frames; not the HAL path).
   RgbImage renderCamera(int i);

@@ -1,0 +1,34 @@
+// Fast RGB -> YUYV packing for rendered frames, bit-identical to hal::rgbToYuyv. Idea: a
+// rendered image has few distinct colours (flat carpet, lines, posts), so each pixel's YUV
+// comes from a small direct-mapped cache in front of hal::rgbToYuv (the colour authority);
+// chroma of a pixel pair is averaged exactly as hal::rgbToYuyv does.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "turf/hal/yuyv.hpp"
+
+namespace turf::world::detail {
+
+/// RGB -> YUYV converter with a colour cache. Not thread-safe; results never depend on the
+/// cache state.
+class YuyvPacker {
+ public:
+  /// Packs an RGB image (3 bytes per pixel, width even) into YUYV (2 bytes per pixel).
+  std::vector<std::uint8_t> pack(std::span<const std::uint8_t> rgb, int width, int height);
+
+ private:
+  hal::Yuv yuv(std::uint8_t r, std::uint8_t g, std::uint8_t b);
+
+  struct Entry {
+    std::uint32_t key = 0;  ///< (rgb << 1) | 1; 0 = empty
+    hal::Yuv value{0, 0, 0};
+  };
+  static constexpr int kBits = 12;
+  std::array<Entry, 1 << kBits> cache_{};
+};
+
+}  // namespace turf::world::detail
