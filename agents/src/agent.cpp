@@ -24,7 +24,11 @@ Agent::Agent(const AgentConfig& config, hal::Robot& robot)
       robot_(robot),
       walk_(config.model.body, config.walk),
       head_(config.head),
-      planner_(planning::makePlanner(config.planner, config.limits)) {}
+      planner_(planning::makePlanner(config.planner, config.limits)) {
+  if (config.vision.enabled) {
+    vision_ = std::make_unique<VisionPipeline>(config.vision, config.model.body);
+  }
+}
 
 Agent::~Agent() = default;
 
@@ -32,19 +36,20 @@ hal::Status Agent::start() { return robot_.activate(); }
 
 void Agent::stop() { robot_.deactivate(); }
 
-void Agent::updateOdometry(const hal::Sensors& sensors, double dt_s) {
+hal::Pose2 Agent::updateOdometry(const hal::Sensors& sensors) {
   // Translation from the walk, expressed in the walk's previous heading; heading from the IMU
   // when configured (as the seed did), else from the walk.
   const hal::Pose2 walk_now = walk_.odometry();
   const hal::Pose2 delta = last_walk_odometry_.inverse() * walk_now;
   last_walk_odometry_ = walk_now;
+  const hal::Pose2 before = telemetry_.odometry;
   hal::Pose2& odom = telemetry_.odometry;
   odom = odom * delta;
   if (config_.yaw_source == YawSource::Imu && sensors.imu.valid) {
     if (!imu_yaw_at_start_) imu_yaw_at_start_ = sensors.imu.yaw_rad;
     odom.heading_rad = hal::wrapAngle(sensors.imu.yaw_rad - *imu_yaw_at_start_);
   }
-  (void)dt_s;
+  return before.inverse() * odom;
 }
 
 hal::Commands Agent::composeCommands(const WalkOutput& legs, double time_s) const {
@@ -76,12 +81,20 @@ hal::Status Agent::tick() {
   if (sensors.camera) {
     last_frame_ = sensors.camera;
     ++telemetry_.frames;
+    if (vision_) {
+      std::array<double, hal::kJointCount> q{};
+      for (int i = 0; i < hal::kJointCount; ++i) q[i] = sensors.joints[i].position_rad;
+      vision_->process(*sensors.camera, q);
+      telemetry_.obstacles = static_cast<int>(vision_->obstacles().size());
+      telemetry_.ball_seen = vision_->last().ball.has_value();
+    }
   }
 
   planning::PlanRequest request;
   request.robot_in_odom = telemetry_.odometry;
   request.goal_in_odom = config_.goal_in_start;
   request.time_s = sensors.time_s;
+  request.grid = vision_ ? &vision_->grid() : nullptr;
   const planning::PlanResult plan = planner_->plan(request);
   telemetry_.plan_status = plan.status;
   telemetry_.goal_reached = plan.status == planning::PlanStatus::GoalReached;
@@ -92,7 +105,8 @@ hal::Status Agent::tick() {
   const WalkOutput legs = walk_.update(dt_s);
   if (!legs.ik_ok) ++telemetry_.ik_failures;
   telemetry_.steps = walk_.stepCount();
-  updateOdometry(sensors, dt_s);
+  const hal::Pose2 moved = updateOdometry(sensors);
+  if (vision_) vision_->applyOdometry(moved);
   return robot_.write(composeCommands(legs, sensors.time_s));
 }
 

@@ -27,6 +27,8 @@ struct ScanArgs {
   int baud = 1'000'000;
   std::string ids;
   bool allow_slow_latency = false;
+  bool power_on = false;
+  double slack_ms = 5.0;
 };
 
 struct EmulatorArgs {
@@ -73,7 +75,15 @@ void scan(const ScanArgs& a) {
   t.baud_bps = a.baud;
   t.latency_allowance_us = 1000.0 * info.latency_timer_ms.value_or(1);
   t.return_delay_us = 500.0;  // factory default Return Delay Time (250 x 2 us) must not hide servos
+  t.margin_us = 1000.0 * a.slack_ms;
   dxl::DynamixelBus bus(*port.value(), p, t);
+  if (a.power_on) {  // DARwIn-OP: the servos answer only once the CM-730 switched DXL power on
+    const dxl::Cm730Layout cm;
+    const std::uint8_t on = 1;
+    auto r = bus.write(cm.id, cm.dxl_power.address, std::span(&on, 1));
+    if (!r) throw std::runtime_error("CM-730 (ID 200) did not switch DXL power on: " + r.error());
+    clock.sleepUntil(clock.now() + std::chrono::milliseconds(300));
+  }
   std::printf("%-4s %-7s %-12s %s\n", "ID", "model#", "model", "firmware");
   int found = 0;
   for (std::uint8_t id : ids) {
@@ -164,6 +174,13 @@ void addScan(CLI::App& hw) {
   cmd->add_option("--ids", a->ids, "IDs to ping, e.g. 1-20,200 (default 0-252)");
   cmd->add_flag("--allow-slow-latency", a->allow_slow_latency,
                 "Scan even if the FTDI latency timer is above 1 ms (warn instead of refusing)");
+  cmd->add_option("--slack-ms", a->slack_ms,
+                  "Extra wait per reply beyond wire time and latency (a loaded host or a pty "
+                  "emulator needs some)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
+  cmd->add_flag("--power-on", a->power_on,
+                "DARwIn-OP: switch servo power on through the CM-730 (ID 200) before scanning");
   cmd->callback([a] { scan(*a); });
 }
 

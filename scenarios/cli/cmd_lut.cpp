@@ -2,12 +2,19 @@
 //   turf lut train --frame F.png [--frame G.yuyv --size 320x240] --clicks clicks.csv --out lut.raw
 //   turf lut info lut.raw
 //   turf lut label --lut lut.raw --frame F.png --out labels.png
+//   turf lut sample-sim [SCENARIO] --out DIR   (rendered frames + clicks from ground truth)
 // Clicks file, CSV (`frame,x,y,class,sign`, '#' comments, optional header) or YAML (a list of
 // {frame, x, y, class, positive}); `frame` is a 0-based index into the --frame list or one of
 // its file names; class is a colour-class name (green/field, white/line, orange/ball, goal,
 // robot, obstacle); sign is +/- or positive/negative. Clicks are applied in file order and the
 // table is rebuilt after each, exactly as the interactive tool does.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <map>
+#include <random>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -22,7 +29,9 @@
 #include "turf/perception/color_table.hpp"
 #include "turf/perception/color_training.hpp"
 #include "turf/perception/label_image.hpp"
+#include "turf/scenarios/scenario.hpp"
 #include "turf/scenarios/yaml_reader.hpp"
+#include "turf/world/world.hpp"
 
 namespace turf::cli {
 
@@ -83,19 +92,38 @@ hal::CameraFrame loadFrame(const std::string& path, const std::string& size) {
   return f;
 }
 
-int frameIndex(const std::string& token, const std::vector<std::string>& frames,
-               const std::string& where) {
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    if (frames[i] == token) return static_cast<int>(i);
+/// Frames named on the command line plus those a clicks file names by path (relative to the
+/// clicks file), loaded on first use.
+struct FrameSet {
+  std::vector<std::string> names;   // as given (--frame) or as written in the clicks file
+  std::vector<std::string> paths;   // file to load
+  std::string base_dir;             // directory of the clicks file
+};
+
+int frameIndex(const std::string& token, FrameSet& frames, const std::string& where) {
+  for (std::size_t i = 0; i < frames.names.size(); ++i) {
+    if (frames.names[i] == token) return static_cast<int>(i);
   }
   try {
     std::size_t used = 0;
     const int i = std::stoi(token, &used);
-    if (used == token.size() && i >= 0 && i < static_cast<int>(frames.size())) return i;
-  } catch (const std::exception&) {
+    if (used == token.size()) {
+      if (i >= 0 && i < static_cast<int>(frames.names.size())) return i;
+      throw ConfigError(where + ": frame index " + token + " but only " +
+                        std::to_string(frames.names.size()) + " --frame files");
+    }
+  } catch (const std::invalid_argument&) {
+  } catch (const std::out_of_range&) {
   }
-  throw ConfigError(where + ": frame '" + token + "' is neither an index below " +
-                    std::to_string(frames.size()) + " nor one of the --frame files");
+  const std::filesystem::path p = std::filesystem::path(frames.base_dir) / token;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(p, ec)) {
+    throw ConfigError(where + ": frame '" + token + "' is neither a --frame file, an index, nor a "
+                      "file next to the clicks file");
+  }
+  frames.names.push_back(token);
+  frames.paths.push_back(p.string());
+  return static_cast<int>(frames.names.size()) - 1;
 }
 
 std::uint8_t classBit(const std::string& name, const std::string& where) {
@@ -129,7 +157,7 @@ int parseInt(const std::string& s, const std::string& what, const std::string& w
   throw ConfigError(where + ": " + what + " '" + s + "' is not an integer");
 }
 
-std::vector<Click> readCsvClicks(const std::string& path, const std::vector<std::string>& frames) {
+std::vector<Click> readCsvClicks(const std::string& path, FrameSet& frames) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open clicks file");
   std::vector<Click> clicks;
@@ -155,7 +183,7 @@ std::vector<Click> readCsvClicks(const std::string& path, const std::vector<std:
   return clicks;
 }
 
-std::vector<Click> readYamlClicks(const std::string& path, const std::vector<std::string>& frames) {
+std::vector<Click> readYamlClicks(const std::string& path, FrameSet& frames) {
   const YAML::Node root = scenarios::loadYamlFile(path);
   if (!root.IsSequence()) throw ConfigError(path + ": expected a list of clicks");
   std::vector<Click> clicks;
@@ -185,17 +213,25 @@ struct TrainArgs {
   std::string clicks;
   std::string out;
   int threshold = 14;
+  bool verbose = false;
 };
 
 void train(const TrainArgs& a) {
-  std::vector<hal::CameraFrame> frames;
-  for (const auto& f : a.frames) frames.push_back(loadFrame(f, a.size));
+  FrameSet set;
+  set.names = a.frames;
+  set.paths = a.frames;
+  set.base_dir = std::filesystem::path(a.clicks).parent_path().string();
   const bool yaml = endsWith(a.clicks, ".yaml") || endsWith(a.clicks, ".yml");
-  const auto clicks = yaml ? readYamlClicks(a.clicks, a.frames) : readCsvClicks(a.clicks, a.frames);
+  const auto clicks = yaml ? readYamlClicks(a.clicks, set) : readCsvClicks(a.clicks, set);
   if (clicks.empty()) throw ConfigError(a.clicks + ": no clicks");
+  std::vector<hal::CameraFrame> frames;
+  for (const auto& f : set.paths) frames.push_back(loadFrame(f, a.size));
 
+  // the table is a function of the accumulated histograms, so rebuilding once at the end gives
+  // the table the interactive tool shows after the last click
   perception::ColorTrainingParams params;
   params.threshold = a.threshold;
+  params.rebuild_after_click = false;
   perception::ColorTrainer trainer(params);
   for (const Click& c : clicks) {
     const hal::CameraFrame& f = frames[c.frame];
@@ -205,13 +241,16 @@ void train(const TrainArgs& a) {
                         std::to_string(f.height) + " frame");
     }
     const int n = trainer.addClick(f, c.x, c.y, c.class_bit, c.positive);
-    std::fprintf(stderr, "turf: %s %s%s at (%d, %d) of %s: %d pixels\n", c.where.c_str(),
-                 c.positive ? "+" : "-", perception::color::nameOfBit(c.class_bit), c.x, c.y,
-                 a.frames[c.frame].c_str(), n);
+    if (a.verbose) {
+      std::fprintf(stderr, "turf: %s %s%s at (%d, %d) of %s: %d pixels\n", c.where.c_str(),
+                   c.positive ? "+" : "-", perception::color::nameOfBit(c.class_bit), c.x, c.y,
+                   set.names[c.frame].c_str(), n);
+    }
   }
+  trainer.rebuild();
   trainer.table().save(a.out);
-  std::fprintf(stderr, "turf: wrote %s (%zu clicks, threshold %d)\n", a.out.c_str(), clicks.size(),
-               a.threshold);
+  std::fprintf(stderr, "turf: wrote %s (%zu clicks on %zu frames, threshold %d)\n", a.out.c_str(),
+               clicks.size(), frames.size(), a.threshold);
 }
 
 void info(const std::string& path) {
@@ -261,6 +300,139 @@ void label(const LabelArgs& a) {
   std::fprintf(stderr, "turf: wrote %s (label image A, %dx%d)\n", a.out.c_str(), la.width, la.height);
 }
 
+/// Colour class trained for each ground-truth label of the renderer (Unknown stays unlabelled).
+std::uint8_t classOfTruth(world::TruthLabel t) {
+  using perception::color::kGoal;
+  switch (t) {
+    case world::TruthLabel::Field: return perception::color::kGreen;
+    case world::TruthLabel::Line: return perception::color::kWhite;
+    case world::TruthLabel::Ball: return perception::color::kOrange;
+    case world::TruthLabel::Obstacle: return perception::color::kObstacle;
+    case world::TruthLabel::Goalpost: return kGoal;
+    case world::TruthLabel::Robot: return perception::color::kRobot;
+    default: return 0;
+  }
+}
+
+struct SampleArgs {
+  std::string scenario;
+  std::string out;
+  std::uint64_t seed = 1;
+  int poses = 8;
+  int clicks_per_class = 2;
+  std::vector<double> brightness{1.0};
+};
+
+/// A robot view for sampling: where it stands and where its head looks.
+struct View {
+  hal::Pose2 pose;
+  double pan_rad, tilt_rad;
+};
+
+/// Renders one view: RGB frame and truth labels.
+std::pair<world::RgbImage, world::TruthImage> renderView(const scenarios::Scenario& s,
+                                                          const View& v, std::uint64_t seed) {
+  world::WorldSpec spec = s.world;
+  spec.robots.resize(1);
+  spec.robots[0].start = v.pose;
+  world::World w(spec, seed);
+  hal::Robot& robot = w.robot(0);
+  robot.activate();
+  auto q = world::standingPosture(spec.model);
+  q[hal::index(hal::JointId::HeadPan)] = v.pan_rad;
+  q[hal::index(hal::JointId::HeadTilt)] = v.tilt_rad;
+  hal::Commands cmd;
+  for (int j = 0; j < hal::kJointCount; ++j) cmd.joints[j].position_rad = q[j];
+  // let the servos reach the head angles
+  for (int k = 0; k < 60; ++k) {
+    robot.read();
+    robot.write(cmd);
+    w.step();
+  }
+  return {w.renderCamera(0), w.renderTruth(0)};
+}
+
+/// Pixels whose (2r+1)^2 neighbourhood has one truth label, per label.
+std::map<world::TruthLabel, std::vector<std::pair<int, int>>> interiorPixels(
+    const world::TruthImage& t, int r) {
+  std::map<world::TruthLabel, std::vector<std::pair<int, int>>> out;
+  for (int y = r; y < t.height - r; ++y)
+    for (int x = r; x < t.width - r; ++x) {
+      const world::TruthLabel l = t.labels[static_cast<std::size_t>(y) * t.width + x];
+      if (classOfTruth(l) == 0) continue;
+      bool uniform = true;
+      for (int dy = -r; dy <= r && uniform; ++dy)
+        for (int dx = -r; dx <= r && uniform; ++dx)
+          uniform = t.labels[static_cast<std::size_t>(y + dy) * t.width + x + dx] == l;
+      if (uniform) out[l].emplace_back(x, y);
+    }
+  return out;
+}
+
+void sampleSim(const SampleArgs& a) {
+  const scenarios::Scenario s =
+      a.scenario.empty() ? scenarios::defaultScenario() : scenarios::loadScenario(a.scenario);
+  std::filesystem::create_directories(a.out);
+  std::mt19937_64 rng(a.seed);
+  // views: every named start, then random poses on the course away from the posts
+  std::vector<hal::Pose2> poses;
+  for (const auto& [name, pose] : s.starts) poses.push_back(pose);
+  std::uniform_real_distribution<double> ux(-0.3, 2.8), uy(-1.4, 1.4), uh(-0.7, 0.7);
+  while (static_cast<int>(poses.size()) < static_cast<int>(s.starts.size()) + a.poses) {
+    const hal::Pose2 p{ux(rng), uy(rng), uh(rng)};
+    bool clear = true;
+    for (const auto& post : s.world.posts) clear &= (post.position_m - p.position()).norm() > 0.35;
+    if (clear) poses.push_back(p);
+  }
+  const double tilts[] = {0.25, 0.55, 0.85};
+  const double pans[] = {-0.5, 0.0, 0.5};
+
+  std::ofstream clicks(std::filesystem::path(a.out) / "clicks.csv");
+  clicks << "# made by: turf lut sample-sim " << (a.scenario.empty() ? "" : a.scenario + " ")
+         << "--out " << a.out << " --seed " << a.seed << " --poses " << a.poses << "\n";
+  clicks << "frame,x,y,class,sign\n";
+  int frame_count = 0, click_count = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    for (double tilt : tilts) {
+      for (double pan : pans) {
+        const auto [rgb, truth] = renderView(s, {poses[i], pan, tilt}, a.seed + i);
+        const auto interior = interiorPixels(truth, 2);
+        for (double gain : a.brightness) {
+          char name[64];
+          std::snprintf(name, sizeof name, "view%02zu_t%02d_p%+03d_b%03d.png", i,
+                        static_cast<int>(std::lround(tilt * 100)),
+                        static_cast<int>(std::lround(pan * 100)),
+                        static_cast<int>(std::lround(gain * 100)));
+          cv::Mat img(rgb.height, rgb.width, CV_8UC3);
+          for (int y = 0; y < rgb.height; ++y)
+            for (int x = 0; x < rgb.width; ++x) {
+              const std::uint8_t* p = &rgb.rgb[(static_cast<std::size_t>(y) * rgb.width + x) * 3];
+              for (int ch = 0; ch < 3; ++ch) {
+                img.at<cv::Vec3b>(y, x)[2 - ch] =
+                    static_cast<std::uint8_t>(std::clamp(std::lround(p[ch] * gain), 0L, 255L));
+              }
+            }
+          if (!cv::imwrite((std::filesystem::path(a.out) / name).string(), img)) {
+            throw ConfigError(a.out + "/" + name + ": cannot write frame");
+          }
+          ++frame_count;
+          for (const auto& [label, pixels] : interior) {
+            std::vector<std::pair<int, int>> pick;
+            std::sample(pixels.begin(), pixels.end(), std::back_inserter(pick), a.clicks_per_class, rng);
+            for (const auto& [x, y] : pick) {
+              clicks << name << ',' << x << ',' << y << ','
+                     << perception::color::nameOfBit(classOfTruth(label)) << ",+\n";
+              ++click_count;
+            }
+          }
+        }
+      }
+    }
+  }
+  std::fprintf(stderr, "turf: wrote %d frames and %d clicks to %s/clicks.csv\n", frame_count,
+               click_count, a.out.c_str());
+}
+
 /// Runs a command body; colour-table errors are user-input errors (exit 2 via ConfigError).
 template <class F>
 void guarded(F&& f) {
@@ -281,8 +453,9 @@ void addLutCommands(CLI::App& app) {
   CLI::App* train_cmd = lut->add_subcommand(
       "train", "Train a colour table from clicks on frames (the paper's Fig. 3 tool, batch).\n"
                "Example: turf lut train --frame f0.png --clicks clicks.csv --out sim.lut");
-  train_cmd->add_option("--frame", t->frames, "Frame file (PNG/JPEG, or raw .yuyv with --size); repeat")
-      ->required();
+  train_cmd->add_option("--frame", t->frames,
+                        "Frame file (PNG/JPEG, or raw .yuyv with --size); repeat. Frames may also "
+                        "be named in the clicks file by path relative to it");
   train_cmd->add_option("--size", t->size, "Size of raw YUYV frames, e.g. 320x240");
   train_cmd->add_option("--clicks", t->clicks, "Clicks file (.csv: frame,x,y,class,sign or .yaml)")
       ->required();
@@ -290,6 +463,7 @@ void addLutCommands(CLI::App& app) {
   train_cmd->add_option("--threshold", t->threshold, "Region-grow threshold per channel")
       ->check(CLI::Range(0, 128))
       ->capture_default_str();
+  train_cmd->add_flag("--verbose", t->verbose, "Print every click and its region size");
   train_cmd->callback([t] { guarded([&] { train(*t); }); });
 
   auto path = std::make_shared<std::string>();
@@ -304,6 +478,22 @@ void addLutCommands(CLI::App& app) {
   label_cmd->add_option("--size", l->size, "Size of a raw YUYV frame");
   label_cmd->add_option("--out", l->out, "PNG to write")->required();
   label_cmd->callback([l] { guarded([&] { label(*l); }); });
+
+  auto sa = std::make_shared<SampleArgs>();
+  CLI::App* sample_cmd = lut->add_subcommand(
+      "sample-sim", "Render training frames of a scenario and pick clicks from the ground-truth "
+                    "labels (interior pixels of each class), for `turf lut train`.\n"
+                    "Example: turf lut sample-sim scenarios/slalom.yaml --out perception/data/sim_training");
+  sample_cmd->add_option("scenario", sa->scenario, "Scenario file. Default: the embedded slalom");
+  sample_cmd->add_option("--out", sa->out, "Directory for the frames and clicks.csv")->required();
+  sample_cmd->add_option("--seed", sa->seed, "Seed of the random views and clicks")->capture_default_str();
+  sample_cmd->add_option("--poses", sa->poses, "Random robot poses besides the named starts")
+      ->check(CLI::Range(0, 1000))->capture_default_str();
+  sample_cmd->add_option("--clicks-per-class", sa->clicks_per_class, "Clicks per class and frame")
+      ->check(CLI::Range(1, 100))->capture_default_str();
+  sample_cmd->add_option("--brightness", sa->brightness, "Brightness gains of the saved copies")
+      ->check(CLI::Range(0.1, 4.0));
+  sample_cmd->callback([sa] { guarded([&] { sampleSim(*sa); }); });
 }
 
 }  // namespace turf::cli

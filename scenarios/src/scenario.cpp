@@ -2,6 +2,7 @@
 #include "turf/scenarios/scenario.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "turf/planning/planner.hpp"
@@ -137,6 +138,22 @@ void readWalk(Reader r, agents::WalkParams& w) {
   r.finish();
 }
 
+void readVision(Reader r, agents::VisionConfig& v, const std::string& scenario_file) {
+  v.enabled = r.optional<bool>("enabled", v.enabled);
+  const std::string method = r.optional<std::string>("method", perception::toString(v.method));
+  const auto m = perception::freeSpaceMethodFromName(method);
+  if (!m) r.fail("unknown contour method '" + method + "' (known: histogram, clustering)", "method");
+  v.method = *m;
+  const std::string lut = r.optional<std::string>("lut", "");
+  if (!lut.empty()) {
+    // Relative paths are relative to the scenario file.
+    const std::filesystem::path p(lut);
+    v.lut_path = p.is_absolute() ? lut : (std::filesystem::path(scenario_file).parent_path() / p).string();
+    if (!std::filesystem::exists(v.lut_path)) r.fail("colour table '" + v.lut_path + "' does not exist", "lut");
+  }
+  r.finish();
+}
+
 void readAgent(Reader r, agents::AgentConfig& a) {
   a.planner = r.optional<std::string>("planner", a.planner);
   const auto names = planning::plannerNames();
@@ -152,6 +169,8 @@ void readAgent(Reader r, agents::AgentConfig& a) {
   r.accept("head");
   if (r.has("walk")) readWalk(r.child("walk"), a.walk);
   r.accept("walk");
+  if (r.has("vision")) readVision(r.child("vision"), a.vision, r.file());
+  r.accept("vision");
   a.limits.max_forward_m_s = r.inRange(
       "max_forward_m_s", r.optional<double>("max_forward_m_s", a.limits.max_forward_m_s), 0.0, 0.32);
   r.finish();

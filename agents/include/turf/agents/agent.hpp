@@ -7,6 +7,7 @@
 #include <string>
 
 #include "turf/agents/head_control.hpp"
+#include "turf/agents/vision.hpp"
 #include "turf/agents/walk_engine.hpp"
 #include "turf/hal/robot.hpp"
 #include "turf/planning/planner.hpp"
@@ -25,6 +26,7 @@ struct AgentConfig {
   std::string planner = "go_to_goal";            ///< planner registry name
   Eigen::Vector2d goal_in_start{3.0, 0.0};       ///< goal in the start-pose frame, m
   YawSource yaw_source = YawSource::Imu;         ///< odometry heading from the IMU (seed) or walk
+  VisionConfig vision;                           ///< camera pipeline and local map
 };
 
 /// What the agent exposes for logs and the monitor (its own beliefs, not ground truth).
@@ -38,6 +40,8 @@ struct AgentTelemetry {
   long steps = 0;                                   ///< walk steps taken
   long ik_failures = 0;                             ///< ticks with an unreachable foot target
   bool goal_reached = false;                        ///< planner said the goal is reached
+  int obstacles = 0;                                ///< obstacles tracked in the local map
+  bool ball_seen = false;                           ///< the last frame showed the ball
 };
 
 /// An agent driving one robot. Not thread-safe; many agents may live in one process.
@@ -58,11 +62,13 @@ class Agent {
   const AgentTelemetry& telemetry() const { return telemetry_; }
   /// The latest camera frame received, if any.
   const std::optional<hal::CameraFrame>& lastFrame() const { return last_frame_; }
+  /// The vision pipeline (null when vision is disabled).
+  const VisionPipeline* vision() const { return vision_.get(); }
   /// Configuration in use.
   const AgentConfig& config() const { return config_; }
 
  private:
-  void updateOdometry(const hal::Sensors& sensors, double dt_s);
+  hal::Pose2 updateOdometry(const hal::Sensors& sensors);
   hal::Commands composeCommands(const WalkOutput& legs, double time_s) const;
 
   AgentConfig config_;
@@ -70,6 +76,7 @@ class Agent {
   WalkEngine walk_;
   HeadControl head_;
   std::unique_ptr<planning::Planner> planner_;
+  std::unique_ptr<VisionPipeline> vision_;
   AgentTelemetry telemetry_;
   std::optional<hal::CameraFrame> last_frame_;
   std::optional<double> last_time_s_;

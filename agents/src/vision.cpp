@@ -1,0 +1,43 @@
+// Vision pipeline wiring. The torso's pose over the ground comes from proprioception: the
+// lower sole (the stance foot) is taken as flat on the ground, as the seed derived body height
+// and tilt from the walk; the camera pose then follows from the head joints.
+#include "turf/agents/vision.hpp"
+
+#include <cstdlib>
+
+namespace turf::agents {
+
+std::string defaultLutPath() {
+  if (const char* dir = std::getenv("TURF_DATA_DIR")) return std::string(dir) + "/sim_default.lut";
+  return std::string(TURF_DATA_DIR) + "/sim_default.lut";
+}
+
+VisionPipeline::VisionPipeline(const VisionConfig& config, const hal::BodyDimensions& body)
+    : config_(config),
+      kin_(body),
+      lut_(perception::ColorTable::load(config.lut_path.empty() ? defaultLutPath()
+                                                                : config.lut_path)),
+      grid_(config.grid),
+      tracker_(config.obstacles) {}
+
+void VisionPipeline::process(const hal::CameraFrame& frame,
+                             const std::array<double, hal::kJointCount>& joints) {
+  out_.stamp_s = frame.stamp_s;
+  perception::classify(lut_, frame, out_.label_a, out_.label_b);
+  perception::freeSpace(out_.label_b, config_.method, config_.free_space, out_.contour);
+
+  const hal::Pose3 left = kin_.soleInTorso(hal::Side::Left, hal::Kinematics::legFromJoints(hal::Side::Left, joints));
+  const hal::Pose3 right = kin_.soleInTorso(hal::Side::Right, hal::Kinematics::legFromJoints(hal::Side::Right, joints));
+  const hal::Pose3& stance = left.translation().z() < right.translation().z() ? left : right;
+  const perception::CameraModel camera = perception::cameraModel(
+      kin_, joints[hal::index(hal::JointId::HeadPan)], joints[hal::index(hal::JointId::HeadTilt)],
+      perception::torsoInBodyFromStance(stance), frame.intrinsics);
+
+  perception::applyHorizon(out_.contour, camera, config_.projection);
+  perception::project(out_.contour, camera, config_.projection, out_.scan);
+  grid_.integrate(out_.scan, frame.stamp_s);
+  tracker_.update(grid_);
+  out_.ball = perception::findBall(out_.label_a, out_.label_b, camera, config_.ball);
+}
+
+}  // namespace turf::agents
