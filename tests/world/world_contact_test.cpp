@@ -72,7 +72,7 @@ TEST(WorldContact, LeaningIntoAPostBeginsAgainAfterLeavingIt) {
   EXPECT_EQ(begins, 1);
   count(commandsFor(standingPosture(spec.model), 0.0), 60);  // back off: contact ends
   EXPECT_EQ(begins, 1);
-  count(commandsFor(leaning(spec.model, 0.03), 0.0), 60);    // and touches anew
+  count(commandsFor(leaning(spec.model, 0.03), 0.0), 60);  // and touches anew
   EXPECT_EQ(begins, 2);
 }
 

@@ -38,7 +38,9 @@ Record run(std::uint64_t seed) {
       const hal::Sensors s = world.robot(i).read();
       for (const auto& j : s.joints) rec.numbers.push_back(j.position_rad);
       rec.numbers.push_back(s.imu.yaw_rad);
-      if (s.camera) rec.camera_bytes.insert(rec.camera_bytes.end(), s.camera->yuyv.begin(), s.camera->yuyv.end());
+      if (s.camera)
+        rec.camera_bytes.insert(rec.camera_bytes.end(), s.camera->yuyv.begin(),
+                                s.camera->yuyv.end());
       auto q = standingPosture(world.spec().model);
       q[hal::index(hal::JointId::LHipRoll)] += 0.1 * std::sin(0.2 * k);
       q[hal::index(hal::JointId::RHipRoll)] += 0.1 * std::sin(0.2 * k);

@@ -40,9 +40,15 @@ Px at(const RgbImage& img, int col, int row) {
   const std::size_t i = 3 * (static_cast<std::size_t>(row) * img.width + col);
   return {img.rgb[i], img.rgb[i + 1], img.rgb[i + 2]};
 }
-bool greenish(Px p) { return p.g > p.r + 40 && p.g > p.b + 40; }
-bool dark(Px p) { return p.r < 60 && p.g < 60 && p.b < 60; }
-bool background(Px p) { return !greenish(p) && !dark(p) && p.b > 130; }
+bool greenish(Px p) {
+  return p.g > p.r + 40 && p.g > p.b + 40;
+}
+bool dark(Px p) {
+  return p.r < 60 && p.g < 60 && p.b < 60;
+}
+bool background(Px p) {
+  return !greenish(p) && !dark(p) && p.b > 130;
+}
 
 /// Writes a binary PPM (for TURF_WORLD_FRAME=path.ppm; convert to PNG outside).
 void maybeSave(const RgbImage& img) {
@@ -153,7 +159,7 @@ TEST(WorldRender, CameraFrameColoursSurviveYuyv) {
   const hal::Yuv post = hal::yuvAt(*frame, 160, 60);
   EXPECT_LT(ground.u, 110);  // green: low U and V
   EXPECT_LT(ground.v, 110);
-  EXPECT_LT(post.y, 50);     // dark
+  EXPECT_LT(post.y, 50);  // dark
 }
 
 TEST(WorldRender, HalFrameEqualsRenderedImageInYuyv) {

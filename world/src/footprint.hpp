@@ -4,9 +4,8 @@
 // distance from the post axis to that hull minus the post radius (negative inside).
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "turf/hal/kinematics.hpp"
 

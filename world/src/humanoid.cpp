@@ -10,7 +10,9 @@ namespace {
 using hal::JointId;
 using hal::Side;
 
-Side otherSide(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
+Side otherSide(Side s) {
+  return s == Side::Left ? Side::Right : Side::Left;
+}
 
 }  // namespace
 
@@ -66,7 +68,9 @@ void Humanoid::holdPresentPosition() {
   enabled_.fill(true);
 }
 
-void Humanoid::disableAll() { enabled_.fill(false); }
+void Humanoid::disableAll() {
+  enabled_.fill(false);
+}
 
 hal::Pose3 Humanoid::soleInTorso(Side side) const {
   return kin_.soleInTorso(side, hal::Kinematics::legFromJoints(side, q_));

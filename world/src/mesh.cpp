@@ -15,7 +15,9 @@ constexpr double kAmbient = 0.75;
 constexpr double kDiffuse = 0.25;
 
 /// Direction towards the light (high, a little from the front-left of the field).
-Vector3d lightDirection() { return Vector3d(0.3, 0.2, 1.0).normalized(); }
+Vector3d lightDirection() {
+  return Vector3d(0.3, 0.2, 1.0).normalized();
+}
 
 }  // namespace
 
@@ -133,8 +135,8 @@ void MeshBuilder::groundRect(const hal::Pose3& pose, double hx_m, double hy_m, c
   flatTriangle(a, c, d, up, m);
 }
 
-void MeshBuilder::groundRing(const hal::Pose3& pose, double inner_m, double outer_m,
-                             int segments, const Material& m) {
+void MeshBuilder::groundRing(const hal::Pose3& pose, double inner_m, double outer_m, int segments,
+                             const Material& m) {
   const Vector3d up = Vector3d::UnitZ();
   for (int i = 0; i < segments; ++i) {
     const double a0 = 2.0 * std::numbers::pi * i / segments;

@@ -4,11 +4,10 @@
 // class colour for ground-truth renders, so both renders share one vertex array.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "turf/world/world.hpp"
 #include "turf/world/world_spec.hpp"

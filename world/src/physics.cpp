@@ -20,8 +20,12 @@ constexpr int kGroundGroup = 64;
 /// below drops pairs of links of the same robot).
 constexpr int kLinkGroup = 128;
 
-btVector3 toBt(const Eigen::Vector3d& v) { return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())}; }
-Eigen::Vector3d fromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btVector3 toBt(const Eigen::Vector3d& v) {
+  return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())};
+}
+Eigen::Vector3d fromBt(const btVector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 btTransform toBt(const hal::Pose3& p) {
   const Eigen::Matrix3d r = p.linear();
@@ -62,7 +66,9 @@ struct PairFilter : btOverlapFilterCallback {
   }
 };
 
-Body kindOf(const btCollisionObject& o) { return static_cast<Body>(o.getUserIndex()); }
+Body kindOf(const btCollisionObject& o) {
+  return static_cast<Body>(o.getUserIndex());
+}
 
 }  // namespace
 
@@ -98,8 +104,8 @@ struct Physics::Impl {
   }
 
   void addGround() {
-    btRigidBody* g =
-        addBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), 0.0, btTransform::getIdentity());
+    btRigidBody* g = addBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), 0.0,
+                             btTransform::getIdentity());
     g->setFriction(0.8);
     g->setRestitution(0.3);
     tag(*g, Body::Ground, -1, -1);
@@ -165,7 +171,7 @@ struct Physics::Impl {
       t.kind = ContactKind::RobotGoal;
     } else {
       t.kind = s.material.label == TruthLabel::Goalpost ? ContactKind::RobotGoalpost
-                                                         : ContactKind::RobotPost;
+                                                        : ContactKind::RobotPost;
     }
     return t;
   }
@@ -185,14 +191,17 @@ struct Physics::Impl {
     if (kindOf(*a) == Body::Link) {
       const int robot = a->getUserIndex2();
       switch (kindOf(*b)) {
-        case Body::Solid: return linkSolid(robot, *b);
-        case Body::Ball: return Touch{ContactKind::RobotBall, robot, -1, {}};
+        case Body::Solid:
+          return linkSolid(robot, *b);
+        case Body::Ball:
+          return Touch{ContactKind::RobotBall, robot, -1, {}};
         case Body::Link: {
           const int other = b->getUserIndex2();
           if (other == robot) return std::nullopt;
           return Touch{ContactKind::RobotRobot, std::min(robot, other), std::max(robot, other), {}};
         }
-        default: return std::nullopt;
+        default:
+          return std::nullopt;
       }
     }
     if (kindOf(*a) == Body::Ball && kindOf(*b) == Body::Solid) return ballSolid(*b);

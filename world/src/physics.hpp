@@ -45,8 +45,8 @@ class Physics {
   static constexpr double kTouchDistance_m = 0.001;
 
   /// Builds the bodies; `initial_links` holds each robot's link poses at the start.
-  Physics(const WorldSpec& spec, const std::vector<StaticSolid>& solids,
-          const LinkExtents& extents, const std::vector<hal::LinkPoses>& initial_links);
+  Physics(const WorldSpec& spec, const std::vector<StaticSolid>& solids, const LinkExtents& extents,
+          const std::vector<hal::LinkPoses>& initial_links);
   ~Physics();
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;

@@ -1,8 +1,8 @@
 // OSMesa context management, matrices from intrinsics and camera pose, draw and read-back.
 #include "renderer.hpp"
 
-#include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/osmesa.h>
 
 #include <cstddef>
 #include <cstring>
@@ -43,7 +43,9 @@ std::array<double, 16> viewFromCamera(const hal::Pose3& camera_in_world) {
 }
 
 Renderer::Renderer(int width, int height)
-    : ctx_(new Context), width_(width), height_(height),
+    : ctx_(new Context),
+      width_(width),
+      height_(height),
       framebuffer_(static_cast<std::size_t>(width) * height * 4),
       readback_(framebuffer_.size()) {
   ctx_->gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
@@ -98,7 +100,8 @@ void Renderer::render(const DrawScene& scene, const hal::Pose3& camera_in_world,
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
   if (mode == RenderMode::Shaded) {
-    glClearColor(kBackgroundRgb[0] / 255.0f, kBackgroundRgb[1] / 255.0f, kBackgroundRgb[2] / 255.0f, 1.0f);
+    glClearColor(kBackgroundRgb[0] / 255.0f, kBackgroundRgb[1] / 255.0f, kBackgroundRgb[2] / 255.0f,
+                 1.0f);
   } else {
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);  // TruthLabel::Unknown
   }
@@ -121,7 +124,8 @@ void Renderer::render(const DrawScene& scene, const hal::Pose3& camera_in_world,
   glDepthMask(GL_TRUE);
   if (scene.solids) draw(*scene.solids, 0, static_cast<int>(scene.solids->size()), mode);
   if (scene.dynamic) {
-    for (const auto& [first, count] : scene.dynamic_ranges) draw(*scene.dynamic, first, count, mode);
+    for (const auto& [first, count] : scene.dynamic_ranges)
+      draw(*scene.dynamic, first, count, mode);
   }
 
   // Read back (bottom row first) and flip to top row first, dropping alpha.
@@ -129,7 +133,8 @@ void Renderer::render(const DrawScene& scene, const hal::Pose3& camera_in_world,
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, readback_.data());
   rgb.resize(static_cast<std::size_t>(width_) * height_ * 3);
   for (int row = 0; row < height_; ++row) {
-    const std::uint8_t* src = readback_.data() + static_cast<std::size_t>(height_ - 1 - row) * width_ * 4;
+    const std::uint8_t* src =
+        readback_.data() + static_cast<std::size_t>(height_ - 1 - row) * width_ * 4;
     std::uint8_t* dst = rgb.data() + static_cast<std::size_t>(row) * width_ * 3;
     for (int col = 0; col < width_; ++col) {
       dst[3 * col + 0] = src[4 * col + 0];

@@ -23,9 +23,9 @@ enum class RenderMode : std::uint8_t { Shaded, Truth };
 
 /// What to draw for one camera: vertex arrays and, for the dynamic one, index ranges.
 struct DrawScene {
-  const std::vector<Vertex>* ground = nullptr;   ///< drawn first, no depth test
-  const std::vector<Vertex>* solids = nullptr;   ///< static solids, depth tested
-  const std::vector<Vertex>* dynamic = nullptr;  ///< robots and ball, depth tested
+  const std::vector<Vertex>* ground = nullptr;      ///< drawn first, no depth test
+  const std::vector<Vertex>* solids = nullptr;      ///< static solids, depth tested
+  const std::vector<Vertex>* dynamic = nullptr;     ///< robots and ball, depth tested
   std::vector<std::pair<int, int>> dynamic_ranges;  ///< (first, count) ranges of `dynamic`
 };
 

@@ -21,9 +21,8 @@ inline std::uint64_t splitMix64(std::uint64_t x) {
 
 /// Seed of the stream of `purpose` for robot `robot_index`, derived from the world seed.
 inline std::uint64_t streamSeed(std::uint64_t world_seed, int robot_index, RngPurpose purpose) {
-  const std::uint64_t key =
-      splitMix64(static_cast<std::uint64_t>(robot_index) * 0x100ULL +
-                 static_cast<std::uint64_t>(purpose));
+  const std::uint64_t key = splitMix64(static_cast<std::uint64_t>(robot_index) * 0x100ULL +
+                                       static_cast<std::uint64_t>(purpose));
   return splitMix64(world_seed ^ key);
 }
 

@@ -61,8 +61,9 @@ void addSoccerGoals(const FieldSpec& f, std::vector<StaticSolid>& out) {
     StaticSolid bar;
     bar.pose = field * planarPose(x, 0.0, 0.0);
     bar.pose.translation().z() = f.goal_height_m - r;
-    bar.pose.linear() = bar.pose.linear() *
-                        Eigen::AngleAxisd(0.5 * std::numbers::pi, Vector3d::UnitX()).toRotationMatrix();
+    bar.pose.linear() =
+        bar.pose.linear() *
+        Eigen::AngleAxisd(0.5 * std::numbers::pi, Vector3d::UnitX()).toRotationMatrix();
     bar.radius_m = r;
     bar.half_length_m = half_span;
     bar.material = white;

@@ -17,14 +17,14 @@ enum class SolidKind : std::uint8_t { Post, SoccerGoal };
 /// A static solid: a cylinder along its local z axis or a box, centred at `pose`.
 struct StaticSolid {
   enum class Shape : std::uint8_t { Cylinder, Box };
-  Shape shape = Shape::Cylinder;       ///< which primitive
-  hal::Pose3 pose = hal::Pose3::Identity();  ///< centre and orientation, scenario frame
-  double radius_m = 0.0;               ///< cylinder radius
-  double half_length_m = 0.0;          ///< cylinder half length along local z
+  Shape shape = Shape::Cylinder;                     ///< which primitive
+  hal::Pose3 pose = hal::Pose3::Identity();          ///< centre and orientation, scenario frame
+  double radius_m = 0.0;                             ///< cylinder radius
+  double half_length_m = 0.0;                        ///< cylinder half length along local z
   Eigen::Vector3d half_m = Eigen::Vector3d::Zero();  ///< box half extents
-  Material material;                   ///< colour and truth class
-  SolidKind kind = SolidKind::Post;    ///< post or soccer goal part
-  int index = 0;                       ///< post index, or goal index (0: -x end, 1: +x end)
+  Material material;                                 ///< colour and truth class
+  SolidKind kind = SolidKind::Post;                  ///< post or soccer goal part
+  int index = 0;  ///< post index, or goal index (0: -x end, 1: +x end)
 };
 
 /// Pose of the field frame (x along the touchlines) in the scenario frame.

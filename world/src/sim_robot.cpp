@@ -49,7 +49,9 @@ void SimRobot::deactivate() {
   pending_frame_.reset();
 }
 
-std::string SimRobot::name() const { return "sim:" + name_; }
+std::string SimRobot::name() const {
+  return "sim:" + name_;
+}
 
 hal::Status SimRobot::write(const hal::Commands& commands) {
   if (!active_) return hal::Status::failure(name() + ": write() before activate()");
@@ -100,7 +102,8 @@ void SimRobot::afterStep(double time_s, double dt_s, const hal::Pose3& torso_bef
   imu_.roll_rad = std::atan2(r(2, 1), r(2, 2));
   const double cp = std::cos(imu_.pitch_rad);
   if (std::abs(cp) > 1e-6) {
-    const double yaw_rate = (std::sin(imu_.roll_rad) * gyro.y() + std::cos(imu_.roll_rad) * gyro.z()) / cp;
+    const double yaw_rate =
+        (std::sin(imu_.roll_rad) * gyro.y() + std::cos(imu_.roll_rad) * gyro.z()) / cp;
     imu_.yaw_rad = hal::wrapAngle(imu_.yaw_rad + yaw_rate * dt_s);
   }
   imu_.stamp_s = time_s;

@@ -18,8 +18,8 @@
 #include "renderer.hpp"
 #include "scene.hpp"
 #include "sim_robot.hpp"
-#include "yuyv_packer.hpp"
 #include "turf/hal/yuyv.hpp"
+#include "yuyv_packer.hpp"
 
 namespace turf::world {
 namespace {
@@ -79,10 +79,12 @@ struct World::Impl {
 
   Impl(const WorldSpec& s, std::uint64_t world_seed) : spec(s), seed(world_seed) {
     if (spec.robots.empty()) throw std::invalid_argument("turf::world: a world needs a robot");
-    if (!(spec.physics.control_dt_s > 0.0)) throw std::invalid_argument("turf::world: control_dt_s must be > 0");
+    if (!(spec.physics.control_dt_s > 0.0))
+      throw std::invalid_argument("turf::world: control_dt_s must be > 0");
     solids = detail::staticSolids(spec);
     const hal::Kinematics kin(spec.model.body);
-    for (int l = 0; l < hal::kLinkCount; ++l) extents[l] = kin.linkHalfExtents(static_cast<hal::Link>(l));
+    for (int l = 0; l < hal::kLinkCount; ++l)
+      extents[l] = kin.linkHalfExtents(static_cast<hal::Link>(l));
     std::vector<hal::LinkPoses> links;
     for (int i = 0; i < static_cast<int>(spec.robots.size()); ++i) {
       const RobotSpec& r = spec.robots[i];
@@ -92,7 +94,8 @@ struct World::Impl {
       links.push_back(bodies.back()->linksInWorld());
     }
     physics = std::make_unique<detail::Physics>(spec, solids, extents, links);
-    renderer = std::make_unique<detail::Renderer>(spec.model.camera.width, spec.model.camera.height);
+    renderer =
+        std::make_unique<detail::Renderer>(spec.model.camera.width, spec.model.camera.height);
     detail::buildGround(spec.field, ground_mesh);
     detail::buildSolids(solids, solid_mesh);
     // touching starts empty: contacts present at the start are reported by the first step.
@@ -115,8 +118,9 @@ struct World::Impl {
       ranges[i].first = static_cast<int>(dynamic_mesh.size());
       for (hal::Link l : linkDrawOrder()) {
         if (l == hal::Link::Head) ranges[i].head_first = static_cast<int>(dynamic_mesh.size());
-        const Rgb rgb = l == hal::Link::Torso ? spec.robots[i].marker_rgb
-                        : l == hal::Link::Head ? kHeadRgb : kLimbRgb;
+        const Rgb rgb = l == hal::Link::Torso  ? spec.robots[i].marker_rgb
+                        : l == hal::Link::Head ? kHeadRgb
+                                               : kLimbRgb;
         mb.box(bodies[i]->linksInWorld()[static_cast<int>(l)], extents[static_cast<int>(l)],
                {rgb, TruthLabel::Robot});
       }
@@ -204,18 +208,37 @@ std::array<double, hal::kJointCount> standingPosture(const hal::RobotModel& mode
   return Humanoid::standingPosture(hal::Kinematics(model.body));
 }
 
-World::World(const WorldSpec& spec, std::uint64_t seed) : impl_(std::make_unique<Impl>(spec, seed)) {}
+World::World(const WorldSpec& spec, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>(spec, seed)) {}
 World::~World() = default;
 
-int World::robotCount() const { return static_cast<int>(impl_->robots.size()); }
-hal::Robot& World::robot(int i) { return *impl_->robots.at(i); }
-void World::step() { impl_->step(); }
-double World::time() const { return impl_->time(); }
-Eigen::Vector3d World::ballPosition() const { return impl_->physics->ballPosition(); }
-const std::vector<ContactEvent>& World::newContacts() const { return impl_->events; }
-double World::clearanceToPosts(int i) const { return impl_->clearance(i); }
-std::string World::rendererName() const { return impl_->renderer->name(); }
-const WorldSpec& World::spec() const { return impl_->spec; }
+int World::robotCount() const {
+  return static_cast<int>(impl_->robots.size());
+}
+hal::Robot& World::robot(int i) {
+  return *impl_->robots.at(i);
+}
+void World::step() {
+  impl_->step();
+}
+double World::time() const {
+  return impl_->time();
+}
+Eigen::Vector3d World::ballPosition() const {
+  return impl_->physics->ballPosition();
+}
+const std::vector<ContactEvent>& World::newContacts() const {
+  return impl_->events;
+}
+double World::clearanceToPosts(int i) const {
+  return impl_->clearance(i);
+}
+std::string World::rendererName() const {
+  return impl_->renderer->name();
+}
+const WorldSpec& World::spec() const {
+  return impl_->spec;
+}
 
 RobotTruth World::truth(int i) const {
   const Humanoid& body = *impl_->bodies.at(i);
