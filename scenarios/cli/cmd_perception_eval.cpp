@@ -1,0 +1,457 @@
+// `turf perception-eval [SCENARIO]`: grades the perception pipeline against the simulator's
+// ground truth while a robot walks the scenario with its own camera (issue 3, "Measured against
+// ground truth"). For both contour methods (paper sec. IV) it reports:
+//  - per-column boundary error in pixels against the true boundary from a ground-truth label
+//    render: median and p95, clean, with label noise (1/5/10% of label-A pixels flipped before
+//    the 4x4 OR, and the same fractions of label-B cells flipped after it), and with lighting
+//    changed (brightness x0.7, x1.3) before classification;
+//  - projected point error in metres against the true post surface along the same ground ray
+//    (sec. V), by distance band 0.3-1 m and 1-2 m, plus the share of boundary points that hit no
+//    post (false obstacles);
+//  - grid precision and recall of occupied cells within 1.5 m of the robot (sec. VI).
+// Definitions are printed with the table. The walk uses the agent and its planner unchanged; the
+// evaluation runs its own copy of the pipeline per method on the frames the agent received.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "turf/agents/agent.hpp"
+#include "turf/perception/color_table.hpp"
+#include "turf/perception/free_space.hpp"
+#include "turf/perception/ground_projection.hpp"
+#include "turf/perception/label_image.hpp"
+#include "turf/perception/occupancy_grid.hpp"
+#include "turf/scenarios/scenario.hpp"
+#include "turf/scenarios/yaml_reader.hpp"
+#include "turf/world/world.hpp"
+
+namespace turf::cli {
+
+/// Registers `turf perception-eval`.
+void addPerceptionEvalCommands(CLI::App& app);
+
+namespace {
+
+using namespace perception;
+using scenarios::ConfigError;
+
+struct EvalArgs {
+  std::string scenario;
+  std::string lut;
+  std::vector<std::string> starts;
+  std::uint64_t seed = 1;
+  double duration_s = 20.0;
+  std::string planner = "potential_field";
+  std::string out;
+  int frame_stride = 2;
+};
+
+/// Forwards to a robot and reports each sensor read that carries a camera frame.
+class CapturingRobot final : public hal::Robot {
+ public:
+  CapturingRobot(hal::Robot& inner, std::function<void(const hal::Sensors&)> on_frame)
+      : inner_(inner), on_frame_(std::move(on_frame)) {}
+  hal::Status activate() override { return inner_.activate(); }
+  hal::Sensors read() override {
+    hal::Sensors s = inner_.read();
+    if (s.camera) on_frame_(s);
+    return s;
+  }
+  hal::Status write(const hal::Commands& c) override { return inner_.write(c); }
+  void deactivate() override { inner_.deactivate(); }
+  std::string name() const override { return "capture:" + inner_.name(); }
+
+ private:
+  hal::Robot& inner_;
+  std::function<void(const hal::Sensors&)> on_frame_;
+};
+
+/// Samples of one measure; median and p95 on demand.
+struct Samples {
+  std::vector<double> v;
+  void add(double x) { v.push_back(x); }
+  double quantile(double q) const {
+    if (v.empty()) return NAN;
+    std::vector<double> s = v;
+    const auto k = static_cast<std::size_t>(std::min<double>(s.size() - 1, std::floor(q * (s.size() - 1) + 0.5)));
+    std::nth_element(s.begin(), s.begin() + k, s.end());
+    return s[k];
+  }
+};
+
+bool truthFree(world::TruthLabel l) {
+  return l == world::TruthLabel::Field || l == world::TruthLabel::Line || l == world::TruthLabel::Ball;
+}
+
+/// True free extent (camera pixels from the bottom) of each label-B column: the lowest non-free
+/// truth pixel over the column's 4 pixel columns (the OR of the block), H when all free.
+std::vector<int> truthFreeExtent(const world::TruthImage& t, int columns, int block) {
+  std::vector<int> extent(columns, t.height);
+  for (int c = 0; c < columns; ++c) {
+    int lowest = -1;
+    for (int u = c * block; u < (c + 1) * block && u < t.width; ++u)
+      for (int r = t.height - 1; r > lowest; --r)
+        if (!truthFree(t.labels[static_cast<std::size_t>(r) * t.width + u])) {
+          lowest = r;
+          break;
+        }
+    extent[c] = t.height - 1 - lowest;
+  }
+  return extent;
+}
+
+/// Estimated free extent in camera pixels of a contour column (before the horizon).
+int estimatedFreeExtent(const Contour& k, int c) {
+  switch (k.state[c]) {
+    case ColumnState::Free: return k.rows * k.scale_px;
+    case ColumnState::Blocked: return 0;
+    default: return (k.rows - 1 - k.boundary_row[c]) * k.scale_px;
+  }
+}
+
+/// A copy of the frame with brightness scaled as RGB * gain would (Y and chroma about 128).
+hal::CameraFrame scaledBrightness(const hal::CameraFrame& f, double gain) {
+  hal::CameraFrame g = f;
+  for (std::size_t i = 0; i < g.yuyv.size(); ++i) {
+    const bool luma = (i % 2) == 0;
+    const double v = luma ? g.yuyv[i] * gain : 128.0 + (g.yuyv[i] - 128.0) * gain;
+    g.yuyv[i] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+  }
+  return g;
+}
+
+/// Flips a fraction of labels: free ones become obstacle, others become field.
+void flipLabels(LabelImage& l, double fraction, std::mt19937_64& rng) {
+  std::bernoulli_distribution flip(fraction);
+  for (auto& x : l.data) {
+    if (!flip(rng)) continue;
+    x = (x & color::kFreeSpace) ? color::kObstacle : color::kGreen;
+  }
+}
+
+/// One evaluation condition of the contour (clean, noise, lighting).
+struct Condition {
+  std::string name;
+  double brightness = 1.0;
+  double noise_a = 0.0;
+  double noise_b = 0.0;
+};
+
+/// Running grid precision/recall counts.
+struct GridCounts {
+  long tp = 0, fp = 0, fn = 0;
+};
+
+/// Everything accumulated for one contour method.
+struct MethodStats {
+  std::map<std::string, Samples> boundary_px;  // per condition
+  Samples point_near, point_far;               // projection error by band
+  long boundary_points = 0, false_points = 0;
+  GridCounts grid;
+};
+
+/// First intersection (t > 0) of the ground ray from o along unit d with any post circle.
+bool rayToPosts(const Eigen::Vector2d& o, const Eigen::Vector2d& d,
+                const std::vector<world::PostSpec>& posts, Eigen::Vector2d& hit) {
+  double best = 1e9;
+  for (const auto& p : posts) {
+    const Eigen::Vector2d w = o - p.position_m;
+    const double b = w.dot(d), c = w.squaredNorm() - p.radius_m * p.radius_m;
+    const double disc = b * b - c;
+    if (disc < 0) continue;
+    const double t = -b - std::sqrt(disc);
+    if (t > 0 && t < best) best = t;
+  }
+  if (best > 5.0) return false;
+  hit = o + best * d;
+  return true;
+}
+
+/// Is a scenario-frame point inside a post footprint dilated by `margin_m`?
+bool inPost(const Eigen::Vector2d& p, const std::vector<world::PostSpec>& posts, double margin_m) {
+  for (const auto& q : posts)
+    if ((p - q.position_m).norm() <= q.radius_m + margin_m) return true;
+  return false;
+}
+
+class Evaluator {
+ public:
+  Evaluator(const scenarios::Scenario& s, const ColorTable& lut, std::uint64_t seed)
+      : scenario_(s), lut_(lut), kin_(s.world.model.body), rng_(seed) {
+    conditions_ = {{"clean", 1.0, 0, 0},        {"A noise 1%", 1.0, 0.01, 0},
+                   {"A noise 5%", 1.0, 0.05, 0}, {"A noise 10%", 1.0, 0.10, 0},
+                   {"B noise 1%", 1.0, 0, 0.01}, {"B noise 5%", 1.0, 0, 0.05},
+                   {"B noise 10%", 1.0, 0, 0.10}, {"brightness x0.7", 0.7, 0, 0},
+                   {"brightness x1.3", 1.3, 0, 0}};
+  }
+
+  /// Starts a new walk (fresh grids).
+  void beginWalk(const OccupancyGridParams& grid_params) {
+    grids_.clear();
+    for (int m = 0; m < 2; ++m) grids_.emplace_back(grid_params);
+    frames_in_walk_ = 0;
+    has_odometry_ = false;
+  }
+
+  /// One camera frame with its truth and the agent's odometry belief.
+  void frame(const hal::Sensors& s, const world::TruthImage& truth, const world::RobotTruth& rt,
+             const hal::Pose2& odometry) {
+    const hal::CameraFrame& f = *s.camera;
+    std::array<double, hal::kJointCount> q{};
+    for (int j = 0; j < hal::kJointCount; ++j) q[j] = s.joints[j].position_rad;
+    const CameraModel cam = cameraFor(q, f.intrinsics);
+
+    // odometry for both grids
+    if (has_odometry_) {
+      const hal::Pose2 delta = last_odometry_.inverse() * odometry;
+      for (auto& g : grids_) g.applyOdometry(delta);
+    }
+    last_odometry_ = odometry;
+    has_odometry_ = true;
+    ++frames_in_walk_;
+
+    classify(lut_, f, label_a_, label_b_);
+    const std::vector<int> truth_extent = truthFreeExtent(truth, label_b_.width, label_b_.scale_px);
+    for (int m = 0; m < 2; ++m) {
+      const auto method = static_cast<FreeSpaceMethod>(m);
+      MethodStats& st = stats_[m];
+      // boundary error under every condition
+      for (const Condition& c : conditions_) {
+        LabelImage a, b;
+        if (c.brightness != 1.0) {
+          classify(lut_, scaledBrightness(f, c.brightness), a, b);
+        } else {
+          a = label_a_;
+          b = label_b_;
+        }
+        if (c.noise_a > 0) {
+          flipLabels(a, c.noise_a, rng_);
+          blockOr(a, kLabelBScale, b);
+        }
+        if (c.noise_b > 0) flipLabels(b, c.noise_b, rng_);
+        const Contour k = freeSpace(b, method, {});
+        Samples& out = st.boundary_px[c.name];
+        for (int col = 0; col < k.columns; ++col)
+          out.add(std::abs(estimatedFreeExtent(k, col) - truth_extent[col]));
+      }
+      // projection and grid on the clean labels
+      Contour k = freeSpace(label_b_, method, {});
+      applyHorizon(k, cam);
+      const GroundScan scan = project(k, cam);
+      projectionErrors(scan, rt, st);
+      grids_[m].integrate(scan, f.stamp_s);
+      if (frames_in_walk_ > 15) gridCounts(grids_[m], rt, st.grid);
+    }
+  }
+
+  /// Prints the report.
+  std::string report(const std::string& command) const {
+    std::ostringstream o;
+    o << "Perception against ground truth (" << scenario_.name << ", " << frames_ << " frames)\n"
+      << "command: " << command << "\n\n";
+    o << "Boundary error per column, camera pixels (|estimated - true| free extent from the "
+         "image bottom, 80 label-B columns per frame):\n\n";
+    o << "| condition | histogram median | histogram p95 | clustering median | clustering p95 |\n"
+         "|---|---|---|---|---|\n";
+    char line[256];
+    for (const Condition& c : conditions_) {
+      const auto& h = stats_[0].boundary_px.at(c.name);
+      const auto& k = stats_[1].boundary_px.at(c.name);
+      std::snprintf(line, sizeof line, "| %s | %.1f | %.1f | %.1f | %.1f |\n", c.name.c_str(),
+                    h.quantile(0.5), h.quantile(0.95), k.quantile(0.5), k.quantile(0.95));
+      o << line;
+    }
+    o << "\nProjected boundary points vs the true post surface on the same ground ray, m "
+         "(clean labels, after the horizon):\n\n"
+         "| method | 0.3-1 m median | 0.3-1 m p95 | 1-2 m median | 1-2 m p95 | points | "
+         "hitting no post |\n|---|---|---|---|---|---|---|\n";
+    for (int m = 0; m < 2; ++m) {
+      const MethodStats& st = stats_[m];
+      std::snprintf(line, sizeof line, "| %s | %.3f | %.3f | %.3f | %.3f | %ld | %.1f%% |\n",
+                    toString(static_cast<FreeSpaceMethod>(m)), st.point_near.quantile(0.5),
+                    st.point_near.quantile(0.95), st.point_far.quantile(0.5),
+                    st.point_far.quantile(0.95), st.boundary_points,
+                    st.boundary_points ? 100.0 * st.false_points / st.boundary_points : 0.0);
+      o << line;
+    }
+    o << "\nOccupancy grid within 1.5 m (occupied: p > 0.7; truth: cell centre within post "
+         "radius + 2 cm; only cells with evidence, |log-odds - prior| > 0.05; summed over frames "
+         "after the first 15 of each walk):\n\n| method | precision | recall |\n|---|---|---|\n";
+    for (int m = 0; m < 2; ++m) {
+      const GridCounts& g = stats_[m].grid;
+      std::snprintf(line, sizeof line, "| %s | %.3f | %.3f |\n",
+                    toString(static_cast<FreeSpaceMethod>(m)),
+                    g.tp + g.fp ? double(g.tp) / (g.tp + g.fp) : NAN,
+                    g.tp + g.fn ? double(g.tp) / (g.tp + g.fn) : NAN);
+      o << line;
+    }
+    return o.str();
+  }
+
+  long frames_ = 0;
+
+ private:
+  CameraModel cameraFor(const std::array<double, hal::kJointCount>& q,
+                        const hal::CameraIntrinsics& k) const {
+    // as the agent does: the lower sole is the stance foot, flat on the ground
+    const hal::Pose3 left = kin_.soleInTorso(hal::Side::Left, hal::Kinematics::legFromJoints(hal::Side::Left, q));
+    const hal::Pose3 right = kin_.soleInTorso(hal::Side::Right, hal::Kinematics::legFromJoints(hal::Side::Right, q));
+    const hal::Pose3& stance = left.translation().z() < right.translation().z() ? left : right;
+    return cameraModel(kin_, q[hal::index(hal::JointId::HeadPan)], q[hal::index(hal::JointId::HeadTilt)],
+                       torsoInBodyFromStance(stance), k);
+  }
+
+  void projectionErrors(const GroundScan& scan, const world::RobotTruth& rt, MethodStats& st) const {
+    const Eigen::Vector2d cam_world = rt.base.apply(scan.camera_in_body.cast<double>());
+    for (const GroundRay& r : scan.rays) {
+      if (!r.has_hit || r.state != ColumnState::Boundary) continue;
+      const Eigen::Vector2d p = rt.base.apply(r.far_in_body.cast<double>());
+      const Eigen::Vector2d d = (p - cam_world).normalized();
+      ++st.boundary_points;
+      Eigen::Vector2d truth;
+      if (!rayToPosts(cam_world, d, scenario_.world.posts, truth)) {
+        ++st.false_points;
+        continue;
+      }
+      const double range = (truth - rt.base.position()).norm();
+      const double err = (p - truth).norm();
+      if (range >= 0.3 && range < 1.0) st.point_near.add(err);
+      else if (range >= 1.0 && range < 2.0) st.point_far.add(err);
+    }
+  }
+
+  void gridCounts(const OccupancyGrid& g, const world::RobotTruth& rt, GridCounts& out) const {
+    const float prior = static_cast<float>(OccupancyGrid::logit(g.params().prior_probability));
+    const float occupied = static_cast<float>(OccupancyGrid::logit(0.7));
+    for (int iy = 0; iy < g.cellsY(); ++iy)
+      for (int ix = 0; ix < g.cellsX(); ++ix) {
+        const float l = g.cellLogOdds(ix, iy);
+        if (std::abs(l - prior) <= 0.05f) continue;  // no evidence
+        const Eigen::Vector2d c = g.cellCentreInBody(ix, iy);
+        if (c.norm() > 1.5) continue;
+        const bool truth = inPost(rt.base.apply(c), scenario_.world.posts, 0.02);
+        const bool est = l > occupied;
+        out.tp += est && truth;
+        out.fp += est && !truth;
+        out.fn += !est && truth;
+      }
+  }
+
+  const scenarios::Scenario& scenario_;
+  const ColorTable& lut_;
+  hal::Kinematics kin_;
+  std::mt19937_64 rng_;
+  std::vector<Condition> conditions_;
+  MethodStats stats_[2];
+  std::vector<OccupancyGrid> grids_;
+  LabelImage label_a_, label_b_;
+  hal::Pose2 last_odometry_;
+  bool has_odometry_ = false;
+  int frames_in_walk_ = 0;
+};
+
+void evaluate(const EvalArgs& a, const std::string& command) {
+  const scenarios::Scenario s =
+      a.scenario.empty() ? scenarios::defaultScenario() : scenarios::loadScenario(a.scenario);
+  std::vector<std::string> starts = a.starts;
+  if (starts.empty())
+    for (const auto& [name, pose] : s.starts) starts.push_back(name);
+
+  agents::AgentConfig base_config = s.agent;
+  base_config.model = s.world.model;
+  base_config.planner = a.planner;
+  if (!a.lut.empty()) base_config.vision.lut_path = a.lut;
+  const std::string lut_path =
+      base_config.vision.lut_path.empty() ? agents::defaultLutPath() : base_config.vision.lut_path;
+  const ColorTable lut = ColorTable::load(lut_path);
+  Evaluator ev(s, lut, a.seed);
+
+  for (const std::string& start : starts) {
+    const auto it = s.starts.find(start);
+    if (it == s.starts.end()) throw ConfigError(s.source + ": no start named '" + start + "'");
+    world::WorldSpec spec = s.world;
+    spec.robots.at(0).start = it->second;
+    world::World w(spec, a.seed);
+    agents::AgentConfig config = base_config;
+    config.goal_in_start = it->second.inverse().apply(s.goal_m);
+    ev.beginWalk(config.vision.grid);
+
+    long seen = 0;
+    const agents::Agent* agent_ptr = nullptr;
+    CapturingRobot robot(w.robot(0), [&](const hal::Sensors& sensors) {
+      // the frame was rendered at the end of the last step; nothing moved since
+      if (agent_ptr == nullptr || (seen++ % a.frame_stride) != 0) return;
+      ev.frame(sensors, w.renderTruth(0), w.truth(0), agent_ptr->telemetry().odometry);
+      ++ev.frames_;
+    });
+    agents::Agent agent(config, robot);
+    agent_ptr = &agent;
+    const hal::Status started = agent.start();
+    if (!started.ok) throw std::runtime_error("robot failed to activate: " + started.message);
+    while (w.time() < a.duration_s) {
+      if (!agent.tick().ok) break;
+      w.step();
+      bool hit = false;
+      for (const auto& c : w.newContacts()) hit |= c.kind == world::ContactKind::RobotPost;
+      if (hit || w.truth(0).fallen || agent.telemetry().goal_reached) break;
+    }
+    agent.stop();
+    std::fprintf(stderr, "turf: start %s: %.1f s walked, %ld frames evaluated so far\n",
+                 start.c_str(), w.time(), ev.frames_);
+  }
+  const std::string text = ev.report(command);
+  std::printf("%s", text.c_str());
+  if (!a.out.empty()) {
+    std::ofstream out(a.out);
+    if (!out) throw ConfigError(a.out + ": cannot write report");
+    out << text;
+    std::fprintf(stderr, "turf: wrote %s\n", a.out.c_str());
+  }
+}
+
+}  // namespace
+
+void addPerceptionEvalCommands(CLI::App& app) {
+  auto a = std::make_shared<EvalArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "perception-eval",
+      "Walk a robot through a scenario and grade both contour methods, the ground projection "
+      "and the grid against ground truth.\nExample: turf perception-eval scenarios/slalom.yaml "
+      "--out docs/perception-eval.md");
+  cmd->add_option("scenario", a->scenario, "Scenario file. Default: the embedded slalom");
+  cmd->add_option("--lut", a->lut, "Colour table (default: the agent's default table)");
+  cmd->add_option("--start", a->starts, "Named start(s); default: all");
+  cmd->add_option("--seed", a->seed, "Seed (world and label noise)")->capture_default_str();
+  cmd->add_option("--duration", a->duration_s, "Simulated seconds per start")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--planner", a->planner, "Planner that walks the robot")->capture_default_str();
+  cmd->add_option("--frame-stride", a->frame_stride, "Evaluate every n-th camera frame")
+      ->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--out", a->out, "Also write the report (Markdown) to this file");
+  cmd->callback([a] {
+    // the command line that reproduces the figures, for the report
+    std::ostringstream command;
+    command << "turf perception-eval" << (a->scenario.empty() ? "" : " " + a->scenario);
+    if (!a->lut.empty()) command << " --lut " << a->lut;
+    for (const auto& st : a->starts) command << " --start " << st;
+    command << " --seed " << a->seed << " --duration " << a->duration_s << " --planner "
+            << a->planner << " --frame-stride " << a->frame_stride;
+    try {
+      evaluate(*a, command.str());
+    } catch (const ColorTableError& e) {
+      throw ConfigError(e.what());
+    }
+  });
+}
+
+}  // namespace turf::cli
