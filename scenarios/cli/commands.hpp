@@ -7,5 +7,9 @@ namespace turf::cli {
 
 /// `turf run`: one episode headless.
 void addRunCommand(CLI::App& app);
+/// `turf lut train|info|label`: colour tables (cmd_lut.cpp).
+void addLutCommands(CLI::App& app);
+/// `turf hw scan` and `turf servo-emulator` (cmd_hw.cpp).
+void addHwCommands(CLI::App& app);
 
 }  // namespace turf::cli
