@@ -144,3 +144,19 @@ TEST(DynamixelTransport, LatencyTimerIsCheckedAndReportedAtOpen) {
   ASSERT_TRUE(fine) << fine.error();
   EXPECT_EQ(fine.value()->info().latency_timer_ms, 1);
 }
+
+TEST(DynamixelTransport, PeerHangUpIsReportedNotSpunOn) {
+  dxl::SteadyClock clock;
+  auto master = dxl::PtyMaster::open(clock);
+  ASSERT_TRUE(master) << master.error();
+  auto port = dxl::SerialPort::open(master.value()->slavePath(), {}, clock);
+  ASSERT_TRUE(port) << port.error();
+  master.value().reset();  // the emulator went away
+  std::uint8_t buf[16];
+  const auto t0 = clock.now();
+  auto r = port.value()->readSome(buf, t0 + 2s);
+  EXPECT_EQ(r.status, dxl::IoStatus::Closed);
+  EXPECT_LT(clock.now() - t0, 1s);
+  const std::uint8_t ping[6] = {0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB};
+  EXPECT_FALSE(port.value()->writeAll(ping, clock.now() + 100ms).ok());
+}

@@ -122,6 +122,7 @@ FdTransport::~FdTransport() {
 
 IoResult FdTransport::readSome(std::span<std::uint8_t> out, Nanos deadline) {
   if (out.empty()) return {IoStatus::Ok, 0, {}};
+  bool hung_up = false;
   for (;;) {
     const ssize_t n = ::read(fd_, out.data(), out.size());
     if (n > 0) return {IoStatus::Ok, static_cast<std::size_t>(n), {}};
@@ -130,12 +131,14 @@ IoResult FdTransport::readSome(std::span<std::uint8_t> out, Nanos deadline) {
     if (n < 0 && errno == EIO) return {IoStatus::Closed, 0, "hang-up on " + label_};
     if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)
       return {IoStatus::Error, 0, errnoText("read")};
+    // The peer hung up: read() gave nothing although poll() said so.
+    if (hung_up) return {IoStatus::Closed, 0, "hang-up on " + label_};
     short rev = 0;
     const int r = waitFor(fd_, POLLIN, deadline, clock_, &rev);
     if (r == 0) return {IoStatus::Timeout, 0, {}};
     if (r < 0) return {IoStatus::Error, 0, errnoText("ppoll")};
-    if ((rev & (POLLHUP | POLLERR)) && !(rev & POLLIN))
-      return {IoStatus::Closed, 0, "hang-up on " + label_};
+    hung_up = (rev & (POLLHUP | POLLERR | POLLNVAL)) != 0;
+    if (!hung_up && clock_.now() >= deadline) return {IoStatus::Timeout, 0, {}};
   }
 }
 
