@@ -88,6 +88,9 @@ void scan(const ScanArgs& a) {
   int found = 0;
   for (std::uint8_t id : ids) {
     auto r = bus.ping(id);
+    if (!r && (r.error().find("transport error") != std::string::npos ||
+               r.error().find("write to") != std::string::npos))
+      throw std::runtime_error("lost " + a.port + " during the scan: " + r.error());
     if (!r) continue;
     ++found;
     std::printf("%-4d %-7d %-12s %d\n", r->id, r->model_number,
