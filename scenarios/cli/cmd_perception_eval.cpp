@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -24,6 +25,9 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "turf/hal/yuyv.hpp"
 
 #include "turf/agents/agent.hpp"
 #include "turf/perception/color_table.hpp"
@@ -54,6 +58,7 @@ struct EvalArgs {
   std::string planner = "potential_field";
   std::string out;
   int frame_stride = 2;
+  std::string dump_dir;
 };
 
 /// Forwards to a robot and reports each sensor read that carries a camera frame.
@@ -149,7 +154,8 @@ struct Condition {
 
 /// Running grid precision/recall counts.
 struct GridCounts {
-  long tp = 0, fp = 0, fn = 0;
+  long tp = 0, fp = 0;     // occupied estimates inside / outside the dilated footprints
+  long found = 0, fn = 0;  // footprint cells with evidence, occupied / not
 };
 
 /// Everything accumulated for one contour method.
@@ -195,6 +201,15 @@ class Evaluator {
                    {"brightness x1.3", 1.3, 0, 0}};
   }
 
+  /// Writes per-column extents of every frame to `dir`/columns.csv (empty: off).
+  void dumpTo(const std::string& dir) {
+    if (dir.empty()) return;
+    std::filesystem::create_directories(dir);
+    dump_dir_ = dir;
+    dump_.open(std::filesystem::path(dir) / "columns.csv");
+    dump_ << "frame,column,truth_px,histogram_px,clustering_px\n";
+  }
+
   /// Starts a new walk (fresh grids).
   void beginWalk(const OccupancyGridParams& grid_params) {
     grids_.clear();
@@ -222,6 +237,31 @@ class Evaluator {
 
     classify(lut_, f, label_a_, label_b_);
     const std::vector<int> truth_extent = truthFreeExtent(truth, label_b_.width, label_b_.scale_px);
+    if (dump_.is_open() && frames_ < 5) {
+      // the first frames as pictures: camera, truth labels (grey levels), label image A
+      cv::Mat cam_img(f.height, f.width, CV_8UC3), truth_img(truth.height, truth.width, CV_8UC1),
+          a_img(label_a_.height, label_a_.width, CV_8UC1);
+      const auto rgb = hal::yuyvToRgb(f);
+      for (int y = 0; y < f.height; ++y)
+        for (int x = 0; x < f.width; ++x) {
+          const std::uint8_t* p = &rgb[(static_cast<std::size_t>(y) * f.width + x) * 3];
+          cam_img.at<cv::Vec3b>(y, x) = {p[2], p[1], p[0]};
+          truth_img.at<std::uint8_t>(y, x) =
+              static_cast<std::uint8_t>(40 * static_cast<int>(truth.labels[y * truth.width + x]));
+          a_img.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(4 * label_a_.at(x, y));
+        }
+      const std::string stem = dump_dir_ + "/frame" + std::to_string(frames_);
+      cv::imwrite(stem + "_camera.png", cam_img);
+      cv::imwrite(stem + "_truth.png", truth_img);
+      cv::imwrite(stem + "_labels.png", a_img);
+    }
+    if (dump_.is_open()) {
+      const Contour h = freeSpace(label_b_, FreeSpaceMethod::Histogram, {});
+      const Contour k = freeSpace(label_b_, FreeSpaceMethod::Clustering, {});
+      for (int col = 0; col < h.columns; ++col)
+        dump_ << frames_ << ',' << col << ',' << truth_extent[col] << ','
+              << estimatedFreeExtent(h, col) << ',' << estimatedFreeExtent(k, col) << '\n';
+    }
     for (int m = 0; m < 2; ++m) {
       const auto method = static_cast<FreeSpaceMethod>(m);
       MethodStats& st = stats_[m];
@@ -240,6 +280,7 @@ class Evaluator {
         }
         if (c.noise_b > 0) flipLabels(b, c.noise_b, rng_);
         const Contour k = freeSpace(b, method, {});
+        if (frames_ == 0 && c.name == "clean") std::fprintf(stderr, "DBG m=%d col23 %d\n", m, estimatedFreeExtent(k, 23));
         Samples& out = st.boundary_px[c.name];
         for (int col = 0; col < k.columns; ++col)
           out.add(std::abs(estimatedFreeExtent(k, col) - truth_extent[col]));
@@ -284,15 +325,16 @@ class Evaluator {
                     st.boundary_points ? 100.0 * st.false_points / st.boundary_points : 0.0);
       o << line;
     }
-    o << "\nOccupancy grid within 1.5 m (occupied: p > 0.7; truth: cell centre within post "
-         "radius + 2 cm; only cells with evidence, |log-odds - prior| > 0.05; summed over frames "
+    o << "\nOccupancy grid within 1.5 m of the robot (occupied: p > 0.7; only cells with "
+         "evidence, |log-odds - prior| > 0.05; precision: occupied cells whose centre lies within "
+         "post radius + 2 cm; recall: cells inside a post that are occupied; summed over frames "
          "after the first 15 of each walk):\n\n| method | precision | recall |\n|---|---|---|\n";
     for (int m = 0; m < 2; ++m) {
       const GridCounts& g = stats_[m].grid;
       std::snprintf(line, sizeof line, "| %s | %.3f | %.3f |\n",
                     toString(static_cast<FreeSpaceMethod>(m)),
                     g.tp + g.fp ? double(g.tp) / (g.tp + g.fp) : NAN,
-                    g.tp + g.fn ? double(g.tp) / (g.tp + g.fn) : NAN);
+                    g.found + g.fn ? double(g.found) / (g.found + g.fn) : NAN);
       o << line;
     }
     return o.str();
@@ -339,11 +381,11 @@ class Evaluator {
         if (std::abs(l - prior) <= 0.05f) continue;  // no evidence
         const Eigen::Vector2d c = g.cellCentreInBody(ix, iy);
         if (c.norm() > 1.5) continue;
-        const bool truth = inPost(rt.base.apply(c), scenario_.world.posts, 0.02);
+        const Eigen::Vector2d w = rt.base.apply(c);
         const bool est = l > occupied;
-        out.tp += est && truth;
-        out.fp += est && !truth;
-        out.fn += !est && truth;
+        // precision tolerates one cell of error; recall asks for the cells inside the posts
+        if (est) (inPost(w, scenario_.world.posts, 0.02) ? out.tp : out.fp) += 1;
+        if (inPost(w, scenario_.world.posts, 0.0)) (est ? out.found : out.fn) += 1;
       }
   }
 
@@ -358,6 +400,8 @@ class Evaluator {
   hal::Pose2 last_odometry_;
   bool has_odometry_ = false;
   int frames_in_walk_ = 0;
+  std::ofstream dump_;
+  std::string dump_dir_;
 };
 
 void evaluate(const EvalArgs& a, const std::string& command) {
@@ -375,6 +419,7 @@ void evaluate(const EvalArgs& a, const std::string& command) {
       base_config.vision.lut_path.empty() ? agents::defaultLutPath() : base_config.vision.lut_path;
   const ColorTable lut = ColorTable::load(lut_path);
   Evaluator ev(s, lut, a.seed);
+  ev.dumpTo(a.dump_dir);
 
   for (const std::string& start : starts) {
     const auto it = s.starts.find(start);
@@ -398,16 +443,23 @@ void evaluate(const EvalArgs& a, const std::string& command) {
     agent_ptr = &agent;
     const hal::Status started = agent.start();
     if (!started.ok) throw std::runtime_error("robot failed to activate: " + started.message);
+    std::string ended = "timeout";
     while (w.time() < a.duration_s) {
-      if (!agent.tick().ok) break;
+      if (!agent.tick().ok) {
+        ended = "robot write failed";
+        break;
+      }
       w.step();
       bool hit = false;
       for (const auto& c : w.newContacts()) hit |= c.kind == world::ContactKind::RobotPost;
+      if (hit) ended = "post contact";
+      if (w.truth(0).fallen) ended = "fell";
+      if (agent.telemetry().goal_reached) ended = "goal reached";
       if (hit || w.truth(0).fallen || agent.telemetry().goal_reached) break;
     }
     agent.stop();
-    std::fprintf(stderr, "turf: start %s: %.1f s walked, %ld frames evaluated so far\n",
-                 start.c_str(), w.time(), ev.frames_);
+    std::fprintf(stderr, "turf: start %s: %.1f s walked (%s), %ld frames evaluated so far\n",
+                 start.c_str(), w.time(), ended.c_str(), ev.frames_);
   }
   const std::string text = ev.report(command);
   std::printf("%s", text.c_str());
@@ -438,6 +490,7 @@ void addPerceptionEvalCommands(CLI::App& app) {
   cmd->add_option("--frame-stride", a->frame_stride, "Evaluate every n-th camera frame")
       ->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--out", a->out, "Also write the report (Markdown) to this file");
+  cmd->add_option("--dump", a->dump_dir, "Directory for per-column extents (columns.csv)");
   cmd->callback([a] {
     // the command line that reproduces the figures, for the report
     std::ostringstream command;

@@ -7,6 +7,8 @@ namespace turf::cli {
 
 /// `turf run`: one episode headless.
 void addRunCommand(CLI::App& app);
+/// `turf experiment`: planner A/B over seeds.
+void addExperimentCommand(CLI::App& app);
 /// `turf lut train|info|label`: colour tables (cmd_lut.cpp).
 void addLutCommands(CLI::App& app);
 /// `turf hw scan` and `turf servo-emulator` (cmd_hw.cpp).
