@@ -37,7 +37,9 @@ void Contour::reshape(int cols, int rws, int scale) {
 void freeSpaceHistogram(const LabelImage& label_b, const FreeSpaceParams& params, Contour& out) {
   const int w = label_b.width, h = label_b.height;
   out.reshape(w, h, label_b.scale_px);
-  const std::uint8_t mask = params.free_mask;
+  // free test of every label value, once
+  std::uint8_t free_of[256];
+  for (int l = 0; l < 256; ++l) free_of[l] = isFree(static_cast<std::uint8_t>(l), params);
   const std::uint8_t* d = label_b.data.data();
   // F(c), accumulated row by row (cache-friendly)
   static_assert(sizeof(std::int16_t) == 2);
@@ -45,7 +47,7 @@ void freeSpaceHistogram(const LabelImage& label_b, const FreeSpaceParams& params
   std::fill(count, count + w, std::int16_t{0});
   for (int r = 0; r < h; ++r) {
     const std::uint8_t* row = d + static_cast<std::size_t>(r) * w;
-    for (int c = 0; c < w; ++c) count[c] = static_cast<std::int16_t>(count[c] + ((row[c] & mask) != 0));
+    for (int c = 0; c < w; ++c) count[c] = static_cast<std::int16_t>(count[c] + free_of[row[c]]);
   }
   for (int c = 0; c < w; ++c) {
     const int f = count[c];
@@ -61,7 +63,7 @@ void freeSpaceHistogram(const LabelImage& label_b, const FreeSpaceParams& params
     }
     // boundary F(c) rows up; move down while the row below it is not free
     int low = h - 1 - f;
-    while (low + 1 < h && (d[static_cast<std::size_t>(low + 1) * w + c] & mask) == 0) ++low;
+    while (low + 1 < h && !free_of[d[static_cast<std::size_t>(low + 1) * w + c]]) ++low;
     if (low >= h - 1) {
       out.state[c] = ColumnState::Blocked;
       out.boundary_row[c] = static_cast<std::int16_t>(h - 1);
@@ -87,7 +89,7 @@ int columnClusters(const LabelImage& label_b, int col, const FreeSpaceParams& pa
     ++found;
   };
   for (int r = 0; r < h; ++r) {
-    if ((d[static_cast<std::size_t>(r) * w] & params.free_mask) != 0) continue;
+    if (isFree(d[static_cast<std::size_t>(r) * w], params)) continue;
     if (r - last_occupied - 1 > params.cluster_gap_rows) {
       flush();
       cur = ColumnCluster{r, r, 0, 0.0f};

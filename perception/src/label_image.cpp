@@ -53,7 +53,11 @@ void labelRowPerPixel(const std::uint8_t* __restrict lut, const std::uint8_t* __
     a[1] = l1;
     a[2] = l2;
     a[3] = l3;
-    if constexpr (kWithB) b_row[bc] |= static_cast<std::uint8_t>(l0 | l1 | l2 | l3);
+    if constexpr (kWithB) {
+      const bool unclassified = (l0 == 0) | (l1 == 0) | (l2 == 0) | (l3 == 0);
+      b_row[bc] |= static_cast<std::uint8_t>(l0 | l1 | l2 | l3 |
+                                             (unclassified ? color::kUnclassified : 0));
+    }
   }
   // leftover pixels (width not a multiple of 4)
   for (int col = b_width * 4; col + 1 < width; col += 2) {
@@ -76,7 +80,9 @@ void labelRowPerMacropixel(const std::uint8_t* lut, const std::uint8_t* src, int
   if constexpr (!kWithB) return;
   for (int bc = 0; bc < b_width; ++bc) {
     const std::uint8_t* a = a_row + bc * 4;
-    b_row[bc] |= static_cast<std::uint8_t>(a[0] | a[1] | a[2] | a[3]);
+    const bool unclassified = (a[0] == 0) | (a[1] == 0) | (a[2] == 0) | (a[3] == 0);
+    b_row[bc] |= static_cast<std::uint8_t>(a[0] | a[1] | a[2] | a[3] |
+                                           (unclassified ? color::kUnclassified : 0));
   }
 }
 
@@ -141,7 +147,9 @@ void blockOr(const LabelImage& label_a, int block, LabelImage& label_b) {
   for (int row = 0; row < b_h * block; ++row) {
     const std::uint8_t* a = label_a.data.data() + static_cast<std::size_t>(row) * label_a.width;
     std::uint8_t* b = label_b.data.data() + static_cast<std::size_t>(row / block) * b_w;
-    for (int col = 0; col < b_w * block; ++col) b[col / block] |= a[col];
+    for (int col = 0; col < b_w * block; ++col) {
+      b[col / block] |= a[col] == 0 ? color::kUnclassified : a[col];
+    }
   }
 }
 

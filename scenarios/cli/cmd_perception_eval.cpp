@@ -124,6 +124,27 @@ int estimatedFreeExtent(const Contour& k, int c) {
   }
 }
 
+/// Per label-B column: the free extent (camera pixels from the bottom) that reaches `range_m` on
+/// the ground; extents beyond it are out of range for the contour's users.
+std::vector<int> rangeCap(const CameraModel& cam, int columns, int block, int height,
+                          double range_m) {
+  std::vector<int> cap(columns, height);
+  const Eigen::Vector2d foot = cam.camera_in_body.translation().head<2>();
+  for (int c = 0; c < columns; ++c) {
+    const double u = block * (c + 0.5) - 0.5;
+    // lowest image row (scanning up) whose ground point lies beyond the range
+    int lo = 0, hi = height;  // extent in [lo, hi]
+    while (hi - lo > 1) {
+      const int mid = (lo + hi) / 2;
+      Eigen::Vector2d p;
+      const bool near = projectPixel(cam, u, height - mid - 0.5, p) && (p - foot).norm() <= range_m;
+      (near ? lo : hi) = mid;
+    }
+    cap[c] = hi;
+  }
+  return cap;
+}
+
 /// A copy of the frame with brightness scaled as RGB * gain would (Y and chroma about 128).
 hal::CameraFrame scaledBrightness(const hal::CameraFrame& f, double gain) {
   hal::CameraFrame g = f;
@@ -201,13 +222,14 @@ class Evaluator {
                    {"brightness x1.3", 1.3, 0, 0}};
   }
 
-  /// Writes per-column extents of every frame to `dir`/columns.csv (empty: off).
+  /// Writes per-column free extents (truth and estimate, every method and condition) to
+  /// `dir`/columns.csv and the first frames as PNGs (empty: off).
   void dumpTo(const std::string& dir) {
     if (dir.empty()) return;
     std::filesystem::create_directories(dir);
     dump_dir_ = dir;
     dump_.open(std::filesystem::path(dir) / "columns.csv");
-    dump_ << "frame,column,truth_px,histogram_px,clustering_px\n";
+    dump_ << "frame,column,method,condition,truth_px,estimate_px\n";
   }
 
   /// Starts a new walk (fresh grids).
@@ -236,7 +258,10 @@ class Evaluator {
     ++frames_in_walk_;
 
     classify(lut_, f, label_a_, label_b_);
-    const std::vector<int> truth_extent = truthFreeExtent(truth, label_b_.width, label_b_.scale_px);
+    std::vector<int> truth_extent = truthFreeExtent(truth, label_b_.width, label_b_.scale_px);
+    const std::vector<int> cap =
+        rangeCap(cam, label_b_.width, label_b_.scale_px, f.height, ProjectionParams{}.max_range_m);
+    for (int col = 0; col < label_b_.width; ++col) truth_extent[col] = std::min(truth_extent[col], cap[col]);
     if (dump_.is_open() && frames_ < 5) {
       // the first frames as pictures: camera, truth labels (grey levels), label image A
       cv::Mat cam_img(f.height, f.width, CV_8UC3), truth_img(truth.height, truth.width, CV_8UC1),
@@ -254,13 +279,6 @@ class Evaluator {
       cv::imwrite(stem + "_camera.png", cam_img);
       cv::imwrite(stem + "_truth.png", truth_img);
       cv::imwrite(stem + "_labels.png", a_img);
-    }
-    if (dump_.is_open()) {
-      const Contour h = freeSpace(label_b_, FreeSpaceMethod::Histogram, {});
-      const Contour k = freeSpace(label_b_, FreeSpaceMethod::Clustering, {});
-      for (int col = 0; col < h.columns; ++col)
-        dump_ << frames_ << ',' << col << ',' << truth_extent[col] << ','
-              << estimatedFreeExtent(h, col) << ',' << estimatedFreeExtent(k, col) << '\n';
     }
     for (int m = 0; m < 2; ++m) {
       const auto method = static_cast<FreeSpaceMethod>(m);
@@ -280,10 +298,15 @@ class Evaluator {
         }
         if (c.noise_b > 0) flipLabels(b, c.noise_b, rng_);
         const Contour k = freeSpace(b, method, {});
-        if (frames_ == 0 && c.name == "clean") std::fprintf(stderr, "DBG m=%d col23 %d\n", m, estimatedFreeExtent(k, 23));
         Samples& out = st.boundary_px[c.name];
-        for (int col = 0; col < k.columns; ++col)
-          out.add(std::abs(estimatedFreeExtent(k, col) - truth_extent[col]));
+        for (int col = 0; col < k.columns; ++col) {
+          const int e = std::min(estimatedFreeExtent(k, col), cap[col]);
+          out.add(std::abs(e - truth_extent[col]));
+          if (dump_.is_open()) {
+            dump_ << frames_ << ',' << col << ',' << toString(method) << ',' << c.name << ','
+                  << truth_extent[col] << ',' << e << '\n';
+          }
+        }
       }
       // projection and grid on the clean labels
       Contour k = freeSpace(label_b_, method, {});
@@ -300,8 +323,12 @@ class Evaluator {
     std::ostringstream o;
     o << "Perception against ground truth (" << scenario_.name << ", " << frames_ << " frames)\n"
       << "command: " << command << "\n\n";
-    o << "Boundary error per column, camera pixels (|estimated - true| free extent from the "
-         "image bottom, 80 label-B columns per frame):\n\n";
+    o << "Boundary error per column, camera pixels: |estimated - true| free extent from the "
+         "image bottom, both capped at the rows that see the ground 2 m away (the projection's "
+         "range; farther boundaries are out of range for both); 80 label-B columns per frame; "
+         "true boundary = lowest non-free pixel of the ground-truth render in the column's 4 "
+         "pixel columns; A noise: label-A pixels flipped before the 4x4 OR, B noise: label-B "
+         "cells flipped; brightness: YUYV scaled before classification:\n\n";
     o << "| condition | histogram median | histogram p95 | clustering median | clustering p95 |\n"
          "|---|---|---|---|---|\n";
     char line[256];

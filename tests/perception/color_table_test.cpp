@@ -136,6 +136,18 @@ TEST(Classify, LabelBIsTheBitwiseOrOfFourByFourBlocks) {
     }
 }
 
+TEST(Classify, LabelBMarksBlocksWithUnclassifiedPixels) {
+  // one unclassified pixel (entry 0) in an otherwise green block
+  const auto frame = makeFrame(320, 240, [](int c, int r) -> hal::Yuv {
+    return (c == 9 && r == 9) ? hal::Yuv{10, 10, 10} : hal::Yuv{100, 90, 80};
+  });
+  LabelImage a, b;
+  classify(testTable(), frame, a, b);
+  EXPECT_EQ(a.at(9, 9), 0);
+  EXPECT_EQ(b.at(2, 2), color::kGreen | color::kUnclassified);
+  EXPECT_EQ(b.at(3, 2), color::kGreen);
+}
+
 TEST(Classify, RejectsMalformedFrames) {
   hal::CameraFrame f;
   f.width = 320;

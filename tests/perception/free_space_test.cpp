@@ -133,3 +133,28 @@ TEST(FreeSpace, ClusteringBlocksOnALargeClusterAtTheBottom) {
 
 }  // namespace
 }  // namespace turf::perception
+
+namespace turf::perception {
+namespace {
+
+TEST(FreeSpace, MixedBlocksAreNotFreeByDefault) {
+  // a post edge sharing label-B cells with the field: green | obstacle
+  LabelImage l = postScene();
+  fillRect(l, 50, 50, 20, 39, kG | kDark);
+  EXPECT_EQ(freeSpace(l, FreeSpaceMethod::Histogram).boundary_row[50], 39);
+  EXPECT_EQ(freeSpace(l, FreeSpaceMethod::Clustering).boundary_row[50], 39);
+  FreeSpaceParams any;
+  any.mixed_cells_free = true;
+  EXPECT_EQ(freeSpace(l, FreeSpaceMethod::Clustering, any).boundary_row[50], 9);
+  // unclassified pixels (blended edge colours) do not block by default
+  EXPECT_TRUE(isFree(kG | color::kUnclassified, {}));
+  FreeSpaceParams strict;
+  strict.unclassified_blocks = true;
+  EXPECT_FALSE(isFree(kG | color::kUnclassified, strict));
+  EXPECT_FALSE(isFree(color::kUnclassified, {}));
+  EXPECT_TRUE(isFree(kG | color::kWhite, {}));
+  EXPECT_FALSE(isFree(kG | color::kGoal, {}));
+}
+
+}  // namespace
+}  // namespace turf::perception

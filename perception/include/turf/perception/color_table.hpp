@@ -20,6 +20,9 @@ inline constexpr std::uint8_t kGoal = 0b000100;      ///< slalom goalposts (gree
 inline constexpr std::uint8_t kRobot = 0b001000;     ///< robots / team markers
 inline constexpr std::uint8_t kGreen = 0b010000;     ///< field carpet (free, palette C)
 inline constexpr std::uint8_t kWhite = 0b100000;     ///< field lines (free, palette C)
+/// Not a table class: set in label image B when its block holds unclassified pixels (entry 0),
+/// so OR pooling does not lose them.
+inline constexpr std::uint8_t kUnclassified = 0b1000'0000;
 /// The paper's free-space palette C: orange | green | white (eq. 1).
 inline constexpr std::uint8_t kFreeSpace = kOrange | kGreen | kWhite;
 

@@ -47,6 +47,12 @@ const char* toString(FreeSpaceMethod m);
 /// Parameters of both contour methods (defaults: UPenn's 2012 scan).
 struct FreeSpaceParams {
   std::uint8_t free_mask = color::kFreeSpace;  ///< palette C: labels counting as free
+  /// A label-B cell mixing free and other classes is not free (a post edge sharing a block with
+  /// the field stays an obstacle). true: any free bit makes the cell free (loses such edges).
+  bool mixed_cells_free = false;
+  /// Unclassified pixels (color::kUnclassified in B) block a cell like an obstacle class. false:
+  /// they neither block nor free it (the blended colours at line and post edges are unclassified).
+  bool unclassified_blocks = false;
   int cluster_gap_rows = 5;             ///< clustering: a gap of more rows starts a new cluster
   double free_fraction = 0.05;          ///< clustering: occupied below this fraction = free column
   double blocked_fraction = 0.95;       ///< clustering: occupied above this fraction = blocked
@@ -87,6 +93,16 @@ struct Contour {
 /// `max_clusters` into `out` and returns how many were found (may exceed max_clusters).
 int columnClusters(const LabelImage& label_b, int col, const FreeSpaceParams& params,
                    ColumnCluster* out, int max_clusters);
+
+/// True when a label counts as free under the parameters: it has a free-space bit and, unless
+/// mixed cells are free, no blocking bit (every non-free class, and kUnclassified when it blocks).
+inline bool isFree(std::uint8_t label, const FreeSpaceParams& params) {
+  if ((label & params.free_mask) == 0) return false;
+  if (params.mixed_cells_free) return true;
+  std::uint8_t blocking = static_cast<std::uint8_t>(~params.free_mask);
+  if (!params.unclassified_blocks) blocking = static_cast<std::uint8_t>(blocking & ~color::kUnclassified);
+  return (label & blocking) == 0;
+}
 
 /// Free-space contour with the chosen method; reuses `out`'s storage. Thread-safe.
 void freeSpace(const LabelImage& label_b, FreeSpaceMethod method, const FreeSpaceParams& params,

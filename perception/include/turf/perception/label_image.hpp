@@ -42,7 +42,8 @@ inline constexpr int kLabelBScale = 4;
 int labelASubsampling(int frame_width);
 
 /// Classifies a well-formed YUYV frame into label image A and label image B (bitwise OR of 4x4
-/// blocks of A; partial blocks at the right/bottom edge are dropped). Reuses the images'
+/// blocks of A, plus color::kUnclassified when the block holds unclassified pixels; partial
+/// blocks at the right/bottom edge are dropped). Reuses the images'
 /// storage: no allocation when their sizes are unchanged. Throws std::invalid_argument for a
 /// malformed frame. Thread-safe for distinct outputs.
 void classify(const ColorTable& lut, const hal::CameraFrame& frame, LabelImage& label_a,
@@ -52,8 +53,8 @@ void classify(const ColorTable& lut, const hal::CameraFrame& frame, LabelImage& 
 void classifyYuyv(const ColorTable& lut, const std::uint8_t* yuyv, int width, int height,
                   LabelImage& label_a, LabelImage& label_b);
 
-/// Label image B from A: bitwise OR of `block` x `block` blocks (used by classify(); exposed for
-/// tests and for labels produced elsewhere, e.g. ground-truth renders).
+/// Label image B from A: bitwise OR of `block` x `block` blocks, unclassified pixels (0) adding
+/// color::kUnclassified (as classify(); exposed for tests and for labels produced elsewhere).
 void blockOr(const LabelImage& label_a, int block, LabelImage& label_b);
 
 }  // namespace turf::perception
