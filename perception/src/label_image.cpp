@@ -47,16 +47,24 @@ void labelRowPerPixel(const std::uint8_t* __restrict lut, const std::uint8_t* __
     std::uint32_t i0, i1, i2, i3;
     macropixelIndices(loadWord(src + bc * 8), i0, i1);
     macropixelIndices(loadWord(src + bc * 8 + 4), i2, i3);
-    const std::uint8_t l0 = lut[i0], l1 = lut[i1], l2 = lut[i2], l3 = lut[i3];
-    std::uint8_t* a = a_row + bc * 4;
-    a[0] = l0;
-    a[1] = l1;
-    a[2] = l2;
-    a[3] = l3;
+    // four labels as one little-endian word: one store for A, byte folds for B
+    const std::uint32_t w = static_cast<std::uint32_t>(lut[i0]) |
+                            (static_cast<std::uint32_t>(lut[i1]) << 8) |
+                            (static_cast<std::uint32_t>(lut[i2]) << 16) |
+                            (static_cast<std::uint32_t>(lut[i3]) << 24);
+    if constexpr (std::endian::native == std::endian::little) {
+      std::memcpy(a_row + bc * 4, &w, 4);
+    } else {
+      const std::uint32_t swapped = __builtin_bswap32(w);
+      std::memcpy(a_row + bc * 4, &swapped, 4);
+    }
     if constexpr (kWithB) {
-      const bool unclassified = (l0 == 0) | (l1 == 0) | (l2 == 0) | (l3 == 0);
-      b_row[bc] |= static_cast<std::uint8_t>(l0 | l1 | l2 | l3 |
-                                             (unclassified ? color::kUnclassified : 0));
+      std::uint32_t folded = w | (w >> 16);
+      folded |= folded >> 8;
+      // some byte is zero exactly when (w - 0x01010101) & ~w & 0x80808080 != 0
+      const bool unclassified = ((w - 0x01010101u) & ~w & 0x80808080u) != 0;
+      b_row[bc] |= static_cast<std::uint8_t>((folded & 0xFFu) |
+                                             (unclassified ? color::kUnclassified : 0u));
     }
   }
   // leftover pixels (width not a multiple of 4)
