@@ -59,6 +59,7 @@ struct EvalArgs {
   std::string out;
   int frame_stride = 2;
   std::string dump_dir;
+  bool trace = false;
 };
 
 /// Forwards to a robot and reports each sensor read that carries a camera frame.
@@ -441,6 +442,7 @@ void evaluate(const EvalArgs& a, const std::string& command) {
   agents::AgentConfig base_config = s.agent;
   base_config.model = s.world.model;
   base_config.planner = a.planner;
+  base_config.vision.enabled = true;  // the walking agent sees with its own camera
   if (!a.lut.empty()) base_config.vision.lut_path = a.lut;
   const std::string lut_path =
       base_config.vision.lut_path.empty() ? agents::defaultLutPath() : base_config.vision.lut_path;
@@ -477,6 +479,26 @@ void evaluate(const EvalArgs& a, const std::string& command) {
         break;
       }
       w.step();
+      if (a.trace && std::fmod(w.time() + 1e-9, 0.5) < 0.01) {
+        int near = 0, all = 0;
+        if (agent.vision()) {
+          agent.vision()->grid().forEachOccupiedWithin({0, 0}, 0.3, 0.7, [&](const Eigen::Vector2d&, double) { ++near; });
+          agent.vision()->grid().forEachOccupied(0.7, [&](const Eigen::Vector2d&, double) { ++all; });
+        }
+        if (agent.vision()) {
+          const auto& last = agent.vision()->last();
+          int boundary = 0, hits = 0;
+          for (auto st : last.contour.state) boundary += st == ColumnState::Boundary;
+          for (const auto& r : last.scan.rays) hits += r.has_hit;
+          std::fprintf(stderr, "  vision: label_b %dx%d boundary cols %d hits %d stamp %.2f\n",
+                       last.label_b.width, last.label_b.height, boundary, hits, last.stamp_s);
+        }
+        const auto& t = agent.telemetry();
+        std::fprintf(stderr, "t %.1f truth (%.2f %.2f %.2f) odom (%.2f %.2f %.2f) cmd (%.2f %.2f %.2f) %s occupied near %d all %d\n",
+                     w.time(), w.truth(0).base.x_m, w.truth(0).base.y_m, w.truth(0).base.heading_rad,
+                     t.odometry.x_m, t.odometry.y_m, t.odometry.heading_rad, t.command.vx_m_s,
+                     t.command.vy_m_s, t.command.omega_rad_s, planning::toString(t.plan_status), near, all);
+      }
       bool hit = false;
       for (const auto& c : w.newContacts()) hit |= c.kind == world::ContactKind::RobotPost;
       if (hit) ended = "post contact";
@@ -518,6 +540,8 @@ void addPerceptionEvalCommands(CLI::App& app) {
       ->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--out", a->out, "Also write the report (Markdown) to this file");
   cmd->add_option("--dump", a->dump_dir, "Directory for per-column extents (columns.csv)");
+  cmd->add_flag("--trace", a->trace, "Print the walk twice a second: truth, odometry, command, "
+                                     "the agent's contour and grid");
   cmd->callback([a] {
     // the command line that reproduces the figures, for the report
     std::ostringstream command;
