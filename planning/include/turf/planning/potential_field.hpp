@@ -51,7 +51,10 @@ class PotentialFieldPlanner final : public Planner {
   /// Planner with walk limits and field parameters.
   explicit PotentialFieldPlanner(const MotionLimits& limits, const PotentialFieldParams& params = {})
       : limits_(limits), params_(params) {}
+  /// One step of the field at the robot: GoalReached within the goal tolerance, else Ok with the
+  /// field's velocity (body frame, clamped) and a one-step look-ahead as the path (odom frame).
   PlanResult plan(const PlanRequest& request) override;
+  /// "potential_field".
   std::string name() const override { return "potential_field"; }
   /// The field parameters.
   const PotentialFieldParams& params() const { return params_; }
