@@ -37,8 +37,11 @@ int waitFor(int fd, short events, Nanos deadline, Clock& clock, short* revents) 
   for (;;) {
     pollfd p{fd, events, 0};
     const timespec ts = toTimespec(deadline - clock.now());
-    const int r = ppoll(&p, 1, &ts, nullptr);
-    if (r < 0 && errno == EINTR && clock.now() < deadline) continue;
+    int r = ppoll(&p, 1, &ts, nullptr);
+    if (r < 0 && errno == EINTR) {  // a signal (e.g. SIGINT for StopSignal): not an I/O error
+      if (clock.now() < deadline) continue;
+      r = 0;
+    }
     if (r == 0) clock.sleepUntil(deadline);  // lets virtual clocks catch up; no-op on real ones
     *revents = p.revents;
     return r;
