@@ -20,7 +20,7 @@ namespace turf::agents {
 
 /// Vision settings.
 struct VisionConfig {
-  bool enabled = false;                        ///< false: no vision (go-to-goal needs none)
+  bool enabled = true;                         ///< false: no camera processing at all
   std::string lut_path;                        ///< colour table file; empty = the default table
   perception::FreeSpaceMethod method = perception::FreeSpaceMethod::Clustering;  ///< contour
   perception::FreeSpaceParams free_space;      ///< contour thresholds

@@ -24,8 +24,8 @@ struct WalkParams {
   double step_period_s = 0.25;          ///< one step (single + double support)
   double single_support_begin = 0.1;    ///< phase at which the swing foot lifts
   double single_support_end = 0.9;      ///< phase at which it lands
-  double step_height_m = 0.035;         ///< swing foot apex above the ground
-  double body_height_m = 0.295;         ///< torso origin above the ground
+  double step_height_m = 0.02;          ///< swing foot apex (seed 0.035; lower keeps MX-28 speeds)
+  double body_height_m = 0.26;          ///< torso origin above the ground (crouch; see README)
   double body_tilt_rad = 0.349;         ///< forward lean of the torso (20 deg)
   double foot_y_m = 0.045;              ///< lateral distance of each foot from the torso axis
   double foot_x_m = -0.02;              ///< feet this far ahead (+) of the torso's ground point
