@@ -52,7 +52,9 @@ TEST(Episode, ShortSlalomRunAdvancesAndWritesOutputs) {
 }
 
 TEST(Episode, GoToGoalFromCentreHitsThePostAtOnePointSix) {
-  const EpisodeResult r = runEpisode(defaultScenario(), EpisodeOptions{.start = "center"});
+  EpisodeOptions o;
+  o.start = "center";
+  const EpisodeResult r = runEpisode(defaultScenario(), o);
   EXPECT_EQ(r.outcome, Outcome::Collision) << resultLine(r);
   EXPECT_GE(r.contacts, 1);
   ASSERT_FALSE(r.contact_log.empty());
@@ -77,7 +79,9 @@ TEST(Episode, SameSeedGivesTheSamePoseLogByteForByte) {
 }
 
 TEST(Episode, UnknownStartIsAConfigError) {
-  EXPECT_THROW(runEpisode(defaultScenario(), EpisodeOptions{.start = "nowhere"}), ConfigError);
+  EpisodeOptions o;
+  o.start = "nowhere";
+  EXPECT_THROW(runEpisode(defaultScenario(), o), ConfigError);
 }
 
 }  // namespace
