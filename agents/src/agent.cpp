@@ -24,7 +24,7 @@ Agent::Agent(const AgentConfig& config, hal::Robot& robot)
       robot_(robot),
       walk_(config.model.body, config.walk),
       head_(config.head),
-      planner_(planning::makePlanner(config.planner, config.limits)) {
+      planner_(planning::makePlanner(config.planner, config.limits, config.planner_params)) {
   if (config.vision.enabled) {
     vision_ = std::make_unique<VisionPipeline>(config.vision, config.model.body);
   }

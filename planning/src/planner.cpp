@@ -47,13 +47,45 @@ PlanResult GoToGoalPlanner::plan(const PlanRequest& request) {
 
 namespace {
 
-using Factory = std::function<std::unique_ptr<Planner>(const MotionLimits&)>;
+using Factory =
+    std::function<std::unique_ptr<Planner>(const MotionLimits&, const PlannerParams&)>;
+
+/// Copies named parameters into fields; throws naming an unknown key and the known ones.
+void assign(const PlannerParams& given, const std::map<std::string, double*>& fields,
+            const std::string& planner) {
+  for (const auto& [key, value] : given) {
+    const auto it = fields.find(key);
+    if (it == fields.end()) {
+      std::string known;
+      for (const auto& [name, field] : fields) known += (known.empty() ? "" : ", ") + name;
+      throw std::invalid_argument("planner '" + planner + "' has no parameter '" + key +
+                                  "' (known: " + (known.empty() ? "none" : known) + ")");
+    }
+    *it->second = value;
+  }
+}
+
+std::unique_ptr<Planner> makeGoToGoal(const MotionLimits& l, const PlannerParams& p) {
+  assign(p, {}, "go_to_goal");
+  return std::make_unique<GoToGoalPlanner>(l);
+}
+
+std::unique_ptr<Planner> makePotentialField(const MotionLimits& l, const PlannerParams& p) {
+  PotentialFieldParams f;
+  assign(p,
+         {{"attraction_m_per_step", &f.attraction_m_per_step},
+          {"repulsion_m_per_step", &f.repulsion_m_per_step},
+          {"repulsion_range_m", &f.repulsion_range_m},
+          {"occupied_probability", &f.occupied_probability},
+          {"heading_gain_per_step", &f.heading_gain_per_step}},
+         "potential_field");
+  return std::make_unique<PotentialFieldPlanner>(l, f);
+}
 
 const std::map<std::string, Factory>& registry() {
   static const std::map<std::string, Factory> r = {
-      {"go_to_goal", [](const MotionLimits& l) { return std::make_unique<GoToGoalPlanner>(l); }},
-      {"potential_field",
-       [](const MotionLimits& l) { return std::make_unique<PotentialFieldPlanner>(l); }},
+      {"go_to_goal", makeGoToGoal},
+      {"potential_field", makePotentialField},
   };
   return r;
 }
@@ -66,7 +98,8 @@ std::vector<std::string> plannerNames() {
   return names;
 }
 
-std::unique_ptr<Planner> makePlanner(const std::string& name, const MotionLimits& limits) {
+std::unique_ptr<Planner> makePlanner(const std::string& name, const MotionLimits& limits,
+                                     const PlannerParams& params) {
   const auto& r = registry();
   const auto it = r.find(name);
   if (it == r.end()) {
@@ -74,7 +107,7 @@ std::unique_ptr<Planner> makePlanner(const std::string& name, const MotionLimits
     for (const auto& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
     throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + ")");
   }
-  return it->second(limits);
+  return it->second(limits, params);
 }
 
 }  // namespace turf::planning

@@ -162,6 +162,16 @@ void readAgent(Reader r, agents::AgentConfig& a) {
     for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
     r.fail("unknown planner '" + a.planner + "' (known: " + known + ")", "planner");
   }
+  if (r.has("planner_params")) {
+    Reader pp = r.child("planner_params");
+    for (const std::string& key : pp.keys()) a.planner_params[key] = pp.required<double>(key);
+    try {
+      planning::makePlanner(a.planner, a.limits, a.planner_params);
+    } catch (const std::invalid_argument& e) {
+      r.fail(e.what(), "planner_params");
+    }
+  }
+  r.accept("planner_params");
   const std::string yaw = r.optional<std::string>("yaw_source", "imu");
   if (yaw != "imu" && yaw != "walk") r.fail("must be 'imu' or 'walk'", "yaw_source");
   a.yaw_source = yaw == "imu" ? agents::YawSource::Imu : agents::YawSource::Walk;

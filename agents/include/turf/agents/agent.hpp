@@ -24,6 +24,7 @@ struct AgentConfig {
   HeadParams head;                               ///< head behaviour
   planning::MotionLimits limits;                 ///< planner speed limits
   std::string planner = "go_to_goal";            ///< planner registry name
+  planning::PlannerParams planner_params;        ///< that planner's parameters (by name)
   Eigen::Vector2d goal_in_start{3.0, 0.0};       ///< goal in the start-pose frame, m
   YawSource yaw_source = YawSource::Imu;         ///< odometry heading from the IMU (seed) or walk
   VisionConfig vision;                           ///< camera pipeline and local map

@@ -73,8 +73,13 @@ struct MotionLimits {
   double heading_gain = 0.8;       ///< turn rate per rad of goal bearing (the seed's 0.2 per step)
 };
 
-/// Builds a planner by registry name; throws std::invalid_argument listing the known names.
-std::unique_ptr<Planner> makePlanner(const std::string& name, const MotionLimits& limits);
+/// Named numeric planner parameters from a scenario (e.g. "repulsion_range_m" -> 0.3).
+using PlannerParams = std::map<std::string, double>;
+
+/// Builds a planner by registry name; throws std::invalid_argument listing the known names,
+/// or naming a parameter the planner does not have.
+std::unique_ptr<Planner> makePlanner(const std::string& name, const MotionLimits& limits,
+                                     const PlannerParams& params = {});
 /// Names makePlanner accepts.
 std::vector<std::string> plannerNames();
 
