@@ -2,7 +2,7 @@
 file(GLOB TURF_SCENARIOS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(turf_scenarios ${TURF_SCENARIOS_SOURCES})
 target_include_directories(turf_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(turf_scenarios PUBLIC turf_agents turf_world yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(turf_scenarios PUBLIC turf_agents turf_world turf_hal_dynamixel yaml-cpp nlohmann_json::nlohmann_json
   opencv_core opencv_imgproc opencv_imgcodecs PRIVATE turf_warnings)
 
 file(GLOB TURF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

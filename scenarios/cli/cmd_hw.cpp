@@ -1,6 +1,7 @@
 // `turf hw scan` and `turf servo-emulator`: the Dynamixel HAL on the command line.
 // `turf hw scan --port DEV [--protocol 1|2] [--baud B]` pings every ID and lists ID, model and
-// firmware. `turf servo-emulator --pty [...]` serves an emulated bus (control tables, motion,
+// firmware. `turf hw run SCENARIO --port DEV [--camera SRC]` runs the agent on the robot
+// (scenarios/hw_run.hpp). `turf servo-emulator --pty [...]` serves an emulated bus (control tables, motion,
 // fault injection) on a new pseudo-terminal, prints its path, and runs until SIGINT/SIGTERM or
 // --duration-s. References: ROBOTIS e-Manual Protocol 1.0/2.0; docs/hardware.md.
 #include <CLI/CLI.hpp>
@@ -15,6 +16,7 @@
 #include "turf/hal/dynamixel/emulator.hpp"
 #include "turf/hal/dynamixel/posix_serial.hpp"
 #include "turf/hal/dynamixel/stop_signal.hpp"
+#include "turf/scenarios/hw_run.hpp"
 
 namespace turf::cli {
 namespace {
@@ -43,6 +45,18 @@ struct EmulatorArgs {
   bool no_pacing = false;
   int return_delay = 0;
   int status_return_level = 2;
+};
+
+struct HwRunArgs {
+  std::string scenario;
+  std::string port;
+  int protocol = 1;
+  int baud = 0;
+  std::string camera;
+  std::string start;
+  std::string planner;
+  double duration_s = 0.0;
+  bool allow_slow_latency = false;
 };
 
 dxl::Protocol protocolOf(int p) { return p == 2 ? dxl::Protocol::V2 : dxl::Protocol::V1; }
@@ -161,6 +175,53 @@ void serveEmulator(const EmulatorArgs& a) {
   if (!r) throw std::runtime_error(r.error());
 }
 
+void runHw(const HwRunArgs& a) {
+  const scenarios::Scenario s =
+      a.scenario.empty() ? scenarios::defaultScenario() : scenarios::loadScenario(a.scenario);
+  dxl::StopSignal stop;
+  dxl::SteadyClock clock;
+  scenarios::HwRunOptions o;
+  o.port = a.port;
+  o.protocol = protocolOf(a.protocol);
+  o.baud_bps = a.baud;
+  o.camera = a.camera;
+  o.start = a.start;
+  if (!a.planner.empty()) o.planner = a.planner;
+  o.duration_s = a.duration_s;
+  o.allow_slow_latency = a.allow_slow_latency;
+  o.stop = [&stop] { return stop.requested(); };
+  std::fprintf(stderr, "turf: running the %s agent on %s (protocol %d.0); Ctrl-C: torque off and stop\n",
+               s.name.c_str(), a.port.c_str(), a.protocol);
+  const scenarios::HwRunResult r = scenarios::runOnHardware(s, o, clock);
+  std::printf("%s\n", scenarios::hwResultLine(r).c_str());
+  std::fflush(stdout);
+  if (r.loop.failed) throw std::runtime_error("the control loop stopped: " + r.loop.message);
+}
+
+void addRun(CLI::App& hw) {
+  auto a = std::make_shared<HwRunArgs>();
+  CLI::App* cmd = hw.add_subcommand(
+      "run", "Run the scenario's agent on a real robot (100 Hz, torque off on Ctrl-C).\n"
+             "Example: turf hw run scenarios/slalom.yaml --port /dev/ttyUSB0 --camera /dev/video0");
+  cmd->add_option("scenario", a->scenario, "Scenario file (YAML). Default: the embedded slalom");
+  cmd->add_option("--port", a->port, "Serial device (/dev/ttyUSB0, /dev/serial/by-id/..., a pty)")
+      ->required();
+  cmd->add_option("--protocol", a->protocol, "1: DARwIn-OP (MX-28 + CM-730); 2: OP3-like (XM430)")
+      ->check(CLI::IsMember({1, 2}))
+      ->capture_default_str();
+  cmd->add_option("--baud", a->baud, "Line rate in bit/s (default 1000000 for 1, 2000000 for 2)")
+      ->check(CLI::Range(9600, 10'500'000));
+  cmd->add_option("--camera", a->camera,
+                  "Camera: /dev/videoN, a device index, or an image/video file (default: none)");
+  cmd->add_option("--start", a->start, "Start the scenario's goal is relative to");
+  cmd->add_option("--planner", a->planner, "Planner by name (overrides the scenario's)");
+  cmd->add_option("--duration", a->duration_s, "Stop after S seconds (default: until Ctrl-C)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--allow-slow-latency", a->allow_slow_latency,
+                "Run even if the FTDI latency timer is above 1 ms (the 10 ms cycle will overrun)");
+  cmd->callback([a] { runHw(*a); });
+}
+
 void addScan(CLI::App& hw) {
   auto a = std::make_shared<ScanArgs>();
   CLI::App* cmd = hw.add_subcommand(
@@ -220,11 +281,12 @@ void addEmulator(CLI::App& app) {
 
 }  // namespace
 
-/// Registers `turf hw scan` and `turf servo-emulator` (call once from main()).
+/// Registers `turf hw scan`, `turf hw run` and `turf servo-emulator` (call once from main()).
 void addHwCommands(CLI::App& app) {
   CLI::App* hw = app.add_subcommand("hw", "Hardware: the Dynamixel servo bus (see docs/hardware.md)");
   hw->require_subcommand(1);
   addScan(*hw);
+  addRun(*hw);
   addEmulator(app);
 }
 

@@ -1,4 +1,5 @@
-// `turf run [SCENARIO] --start S --seed N --out DIR`: one headless episode, one result line.
+// `turf run [SCENARIO] --start S --seed N --out DIR [--via-bus [--protocol 1|2]]`: one headless
+// episode, one result line; --via-bus runs the agent through the Dynamixel HAL on a pty.
 #include <cstdio>
 #include <string>
 
@@ -17,6 +18,8 @@ struct RunArgs {
   double duration_s = 0.0;
   double frames_every_s = 0.0;
   bool save_frames = false;
+  bool via_bus = false;
+  int protocol = 1;
 };
 
 void run(const RunArgs& a) {
@@ -28,12 +31,24 @@ void run(const RunArgs& a) {
   if (!a.planner.empty()) o.planner = a.planner;
   if (a.duration_s > 0) o.duration_s = a.duration_s;
   if (a.save_frames) o.frame_interval_s = a.frames_every_s > 0 ? a.frames_every_s : 1.0;
+  if (a.via_bus) {
+    o.serial_bus.emplace();
+    o.serial_bus->protocol = a.protocol == 2 ? hal::dynamixel::Protocol::V2 : hal::dynamixel::Protocol::V1;
+  }
   const scenarios::EpisodeResult r = scenarios::runEpisode(s, o);
   std::printf("%s\n", scenarios::resultLine(r).c_str());
   std::fflush(stdout);
   std::fprintf(stderr, "turf: %.2f s simulated in %.2f s wall (real-time factor %.1f), %ld frames\n",
                r.sim_time_s, r.wall_time_s, r.sim_time_s / std::max(1e-9, r.wall_time_s),
                r.camera_frames);
+  if (r.serial_bus)
+    std::fprintf(stderr,
+                 "turf: serial bus %s (protocol %d.0): %lld cycles, bulk read + sync write "
+                 "mean %.2f ms max %.2f ms, %llu timeouts, %llu corrupt\n",
+                 r.serial_bus->port.c_str(), a.protocol, static_cast<long long>(r.serial_bus->cycles),
+                 1e3 * r.serial_bus->mean_cycle_s, 1e3 * r.serial_bus->max_cycle_s,
+                 static_cast<unsigned long long>(r.serial_bus->timeouts),
+                 static_cast<unsigned long long>(r.serial_bus->corrupt));
   if (!a.out.empty()) {
     scenarios::writeEpisodeOutputs(s, r, a.out);
     std::fprintf(stderr, "turf: wrote %s/{pose_log.csv,path.png,result.json%s}\n", a.out.c_str(),
@@ -61,6 +76,13 @@ void addRunCommand(CLI::App& app) {
   cmd->add_flag("--frames", args->save_frames, "Save camera frames as PNG into DIR/frames/");
   cmd->add_option("--frames-every", args->frames_every_s, "Seconds between saved frames (default 1)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--via-bus", args->via_bus,
+                "Drive the simulated servos through the Dynamixel HAL over an emulated bus on a "
+                "pseudo-terminal (the real-robot code path; docs/hardware.md)");
+  cmd->add_option("--protocol", args->protocol,
+                  "With --via-bus: 1 (20 MX-28 + CM-730, 1 Mbps) or 2 (20 XM430, 2 Mbps)")
+      ->check(CLI::IsMember({1, 2}))
+      ->capture_default_str();
   cmd->callback([args] { run(*args); });
 }
 

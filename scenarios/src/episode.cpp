@@ -45,12 +45,21 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   world::WorldSpec spec = scenario.world;
   spec.robots.at(0).start = start_pose;
   world::World world(spec, options.seed);
+  std::unique_ptr<SerialBusBridge> bus;   // the agent through the serial bus (item 7)
+  std::optional<ObservedRobot> observed;  // in-process, with an observer
+  hal::Robot* robot = &world.robot(0);
+  if (options.serial_bus) {
+    bus = std::make_unique<SerialBusBridge>(world, 0, *options.serial_bus, options.world_sensors);
+    robot = &bus->robot();
+  } else if (options.world_sensors) {
+    robot = &observed.emplace(world.robot(0), options.world_sensors);
+  }
 
   agents::AgentConfig config = scenario.agent;
   config.model = spec.model;
   if (options.planner) config.planner = *options.planner;
   config.goal_in_start = start_pose.inverse().apply(scenario.goal_m);
-  agents::Agent agent(config, world.robot(0));
+  agents::Agent agent(config, *robot);
 
   EpisodeResult r;
   r.scenario = scenario.name;
@@ -79,7 +88,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
     const hal::Status wrote = agent.tick();
     if (!wrote.ok) throw std::runtime_error("robot write failed: " + wrote.message);
     const auto s0 = std::chrono::steady_clock::now();
-    world.step();
+    if (bus) bus->step(); else world.step();
     in_step += std::chrono::steady_clock::now() - s0;
     const double t = world.time();
 
@@ -131,6 +140,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   r.camera_frames = agent.telemetry().frames;
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   r.render_time_s = in_step.count();
+  if (bus) r.serial_bus = bus->stats();
   return r;
 }
 

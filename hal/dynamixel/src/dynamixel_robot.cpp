@@ -163,6 +163,8 @@ hal::Status DynamixelRobot::activate() {
   if (auto s = torqueOnAtPresent(); !s.ok) return s;
   active_ = true;
   last_write_ = clock.now();
+  yaw_rad_ = 0.0;
+  last_imu_stamp_s_.reset();
   return hal::Status::success();
 }
 
@@ -213,18 +215,33 @@ void DynamixelRobot::fillJoints(hal::Sensors& s) const {
   }
 }
 
-void DynamixelRobot::fillImu(hal::Sensors& s) const {
+void DynamixelRobot::fillImu(hal::Sensors& s) {
+  if (config_.imu_source) {
+    s.imu = config_.imu_source();
+    return;
+  }
   if (!config_.cycle.read_cm730) return;
   const Cm730Reading& imu = cycle_->imu();
   s.imu.valid = imu.fresh;
   s.imu.stamp_s = imu.stamp_s;
+  s.imu.yaw_rad = yaw_rad_;
   if (!imu.fresh) return;
   s.imu.gyro_rad_s = imu.gyro_rad_s;
   s.imu.accel_m_s2 = imu.accel_m_s2;
-  // Tilt from gravity (valid when the torso is not accelerating much); yaw is not observable.
+  // Tilt from gravity (valid when the torso is not accelerating much); yaw is the gyro's z rate
+  // integrated over the time between fresh samples (it drifts, as on every robot without a compass).
   const Eigen::Vector3d a = imu.accel_m_s2;
   s.imu.roll_rad = std::atan2(a.y(), a.z());
   s.imu.pitch_rad = std::atan2(-a.x(), std::hypot(a.y(), a.z()));
+  if (last_imu_stamp_s_)
+    yaw_rad_ += imu.gyro_rad_s.z() * std::clamp(imu.stamp_s - *last_imu_stamp_s_, 0.0, 0.1);
+  last_imu_stamp_s_ = imu.stamp_s;
+  s.imu.yaw_rad = yaw_rad_;
+}
+
+double DynamixelRobot::sensorTimeS() const {
+  const Clock& c = config_.sensor_clock ? *config_.sensor_clock : transport_->clock();
+  return nanosToSeconds(c.now());
 }
 
 hal::Sensors DynamixelRobot::read() {
@@ -233,7 +250,7 @@ hal::Sensors DynamixelRobot::read() {
   cycle_->readStates();
   fillJoints(s);
   fillImu(s);
-  const double now_s = nanosToSeconds(transport_->clock().now());
+  const double now_s = sensorTimeS();
   if (camera_) s.camera = camera_->grab(now_s);
   s.time_s = now_s;
   return s;

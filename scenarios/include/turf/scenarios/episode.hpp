@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "turf/scenarios/scenario.hpp"
+#include "turf/scenarios/serial_bus_bridge.hpp"
 #include "turf/world/world.hpp"
 
 namespace turf::scenarios {
@@ -27,6 +28,11 @@ struct EpisodeOptions {
   std::optional<std::string> planner;      ///< overrides the scenario's planner
   std::optional<double> duration_s;        ///< overrides the scenario's timeout
   double frame_interval_s = 0.0;           ///< >0: keep a camera frame every this many s
+  /// Set: the agent drives the robot through hal::dynamixel::DynamixelRobot over an emulated
+  /// servo bus on a pseudo-terminal (serial_bus_bridge.hpp); unset: in-process SimRobot.
+  std::optional<SerialBusOptions> serial_bus;
+  /// Called with the world robot's sensors once per tick (both modes), e.g. to compare joints.
+  WorldSensorObserver world_sensors;
 };
 
 /// One row of the pose log.
@@ -54,6 +60,7 @@ struct EpisodeResult {
   long camera_frames = 0;                   ///< frames the agent received
   double wall_time_s = 0.0;                 ///< wall time of the loop (measured, not used in it)
   double render_time_s = 0.0;               ///< part of wall time spent in World::step
+  std::optional<SerialBusStats> serial_bus; ///< bus figures when run through the serial bus
 };
 
 /// Runs one episode headless. Throws ConfigError for an unknown start.

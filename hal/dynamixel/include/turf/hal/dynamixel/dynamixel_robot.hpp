@@ -36,6 +36,13 @@ struct DynamixelRobotConfig {
   std::uint8_t bus_watchdog_20ms = 5;      ///< 2.0 servo Bus Watchdog (x 20 ms); 0 = off
   int stale_limit_cycles = 62;             ///< a joint stale this many cycles (~0.5 s) fails write()
   std::function<bool()> stop_requested;    ///< e.g. [&]{ return stop_signal.requested(); }
+  /// Clock of Sensors::time_s and camera stamps; null = the transport's clock. The agent-through-
+  /// the-bus mode gives the simulation clock here so control is identical to the in-process run
+  /// (bus deadlines and the write watchdog stay on the transport's real clock).
+  const Clock* sensor_clock = nullptr;
+  /// When set, Sensors::imu comes from here instead of the CM-730 (the simulated world's IMU in
+  /// the agent-through-the-bus mode; empty on a real robot).
+  std::function<hal::ImuSample()> imu_source;
 };
 
 /// The DARwIn-OP (MX-28, protocol 1.0, CM-730) configuration for a port.
@@ -85,7 +92,8 @@ class DynamixelRobot final : public hal::Robot {
   hal::Status torqueOnAtPresent();
   hal::Status fail(std::string why);
   void fillJoints(hal::Sensors& s) const;
-  void fillImu(hal::Sensors& s) const;
+  void fillImu(hal::Sensors& s);
+  double sensorTimeS() const;
 
   std::unique_ptr<ByteTransport> transport_;
   DynamixelRobotConfig config_;
@@ -97,6 +105,8 @@ class DynamixelRobot final : public hal::Robot {
   bool active_ = false;
   Nanos last_write_{0};
   std::string safety_reason_;
+  double yaw_rad_ = 0.0;                // CM-730 gyro z integrated since activate()
+  std::optional<double> last_imu_stamp_s_;
 };
 
 }  // namespace turf::hal::dynamixel

@@ -1,0 +1,162 @@
+// Integration (issue 4 items 7 and 8): the agent through the Dynamixel HAL over a real
+// pseudo-terminal. (1) A slalom episode run through the emulated serial bus reaches the same
+// outcome and pose as the in-process run of the same seed, with the world's joint positions
+// within a stated tolerance (quantisation to 4096 ticks per turn is the only difference).
+// (2) runOnHardware (`turf hw run`) drives an emulated robot on a pty with a camera from a file
+// for a bounded time, moves the servos and ends with torque off.
+// TURF_BUS_EPISODE_S=<seconds> lengthens the comparison episode (how docs/hardware.md's figures
+// were measured); the default keeps this test under a few seconds of wall time.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "turf/hal/dynamixel/pty_emulator.hpp"
+#include "turf/hal/dynamixel/servo_model.hpp"
+#include "turf/scenarios/episode.hpp"
+#include "turf/scenarios/hw_run.hpp"
+
+namespace turf::scenarios {
+namespace {
+namespace dxl = hal::dynamixel;
+
+using JointLog = std::vector<std::array<double, hal::kJointCount>>;
+
+/// Tolerance on the world's joint positions, bus run vs in-process run: a few MX-28 ticks
+/// (1 tick = 2 pi / 4096 = 1.53 mrad) for goals and present positions quantised each tick.
+constexpr double kJointToleranceRad = 0.01;
+
+double comparisonDurationS() {
+  const char* env = std::getenv("TURF_BUS_EPISODE_S");
+  return env ? std::atof(env) : 2.5;
+}
+
+struct EpisodeRun {
+  EpisodeResult result;
+  JointLog joints;
+};
+
+EpisodeRun runSlalom(std::optional<SerialBusOptions> bus, const std::string& planner) {
+  EpisodeRun run;
+  EpisodeOptions o;
+  o.start = "center";
+  o.seed = 3;
+  o.planner = planner;
+  o.duration_s = comparisonDurationS();
+  o.serial_bus = bus;
+  o.world_sensors = [&run](const hal::Sensors& s) {
+    std::array<double, hal::kJointCount> q{};
+    for (int j = 0; j < hal::kJointCount; ++j) q[static_cast<std::size_t>(j)] = s.joints[static_cast<std::size_t>(j)].position_rad;
+    run.joints.push_back(q);
+  };
+  run.result = runEpisode(defaultScenario(), o);
+  return run;
+}
+
+double maxJointDifference(const JointLog& a, const JointLog& b) {
+  double d = 0.0;
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k)
+    for (std::size_t j = 0; j < a[k].size(); ++j) d = std::max(d, std::abs(a[k][j] - b[k][j]));
+  return d;
+}
+
+TEST(SerialBusEpisode, SlalomThroughAPtyMatchesTheInProcessRun) {
+  const std::string planner = "potential_field";
+  const EpisodeRun local = runSlalom(std::nullopt, planner);
+  const EpisodeRun bus = runSlalom(SerialBusOptions{}, planner);
+
+  ASSERT_TRUE(bus.result.serial_bus.has_value());
+  const SerialBusStats& st = *bus.result.serial_bus;
+  EXPECT_EQ(st.port.rfind("/dev/pts/", 0), 0u) << st.port;  // a real pseudo-terminal
+  EXPECT_GT(st.cycles, 0);
+  EXPECT_EQ(st.timeouts, 0u);
+  EXPECT_EQ(st.corrupt, 0u);
+  EXPECT_GT(st.mean_cycle_s, 0.0);
+
+  EXPECT_EQ(bus.result.outcome, local.result.outcome) << resultLine(local.result) << "\n"
+                                                      << resultLine(bus.result);
+  const hal::Pose2 a = local.result.poses.back().truth;
+  const hal::Pose2 b = bus.result.poses.back().truth;
+  EXPECT_NEAR(a.x_m, b.x_m, 0.02);
+  EXPECT_NEAR(a.y_m, b.y_m, 0.02);
+  EXPECT_NEAR(a.heading_rad, b.heading_rad, 0.03);
+  EXPECT_NEAR(bus.result.sim_time_s, local.result.sim_time_s, 0.1);
+  EXPECT_NEAR(static_cast<double>(bus.joints.size()), static_cast<double>(local.joints.size()), 12.0);
+  const double dq = maxJointDifference(local.joints, bus.joints);
+  EXPECT_LT(dq, kJointToleranceRad);
+  std::printf("[ figures  ] in-process: %s\n[ figures  ] via bus:    %s\n"
+              "[ figures  ] max |dq| = %.4f rad over %zu ticks; bus cycle mean %.2f ms, max %.2f ms\n",
+              resultLine(local.result).c_str(), resultLine(bus.result).c_str(), dq,
+              std::min(local.joints.size(), bus.joints.size()), 1e3 * st.mean_cycle_s,
+              1e3 * st.max_cycle_s);
+}
+
+/// A small 320 x 240 PPM image (green carpet with a white stripe) the camera reads as a file.
+std::filesystem::path writeTestImage() {
+  const auto path = std::filesystem::temp_directory_path() / "turf_hw_run_camera.ppm";
+  std::ofstream out(path, std::ios::binary);
+  out << "P6\n320 240\n255\n";
+  for (int r = 0; r < 240; ++r)
+    for (int c = 0; c < 320; ++c) {
+      const bool line = r > 150 && r < 160;
+      const unsigned char px[3] = {static_cast<unsigned char>(line ? 255 : 30),
+                                   static_cast<unsigned char>(line ? 255 : 140),
+                                   static_cast<unsigned char>(line ? 255 : 40)};
+      out.write(reinterpret_cast<const char*>(px), 3);
+    }
+  return path;
+}
+
+TEST(SerialBusEpisode, HwRunDrivesAnEmulatedRobotOnAPtyAndEndsWithTorqueOff) {
+  auto bus = dxl::PtyEmulator::humanoid(dxl::Protocol::V1, 1'000'000);
+  ASSERT_TRUE(bus) << bus.error();
+  dxl::ServoBusEmulator& emu = bus.value()->emulator();
+  std::array<std::int32_t, hal::kJointCount> initial{};
+  for (int id = 1; id <= hal::kJointCount; ++id) initial[static_cast<std::size_t>(id - 1)] = emu.goal(static_cast<std::uint8_t>(id));
+
+  HwRunOptions o;
+  o.port = bus.value()->path();
+  o.camera = writeTestImage().string();
+  o.duration_s = 1.5;
+  o.deadline_margin_s = 0.02;  // a pty served by a thread on a loaded test machine
+  dxl::SteadyClock clock;
+  const HwRunResult r = runOnHardware(defaultScenario(), o, clock);
+
+  EXPECT_FALSE(r.loop.failed) << r.loop.message;
+  EXPECT_FALSE(r.loop.stopped);
+  EXPECT_GE(r.loop.ticks, 100);  // 100 Hz for 1.5 s, minus overruns on a busy machine
+  EXPECT_LE(r.loop.ticks, 151);
+  EXPECT_EQ(r.stale_joints, 0) << r.stale_list;
+  EXPECT_GT(r.camera_frames, 0);
+  int moved = 0;
+  for (int id = 1; id <= hal::kJointCount; ++id)
+    moved += emu.goal(static_cast<std::uint8_t>(id)) != initial[static_cast<std::size_t>(id - 1)];
+  EXPECT_GE(moved, 6) << "the agent should have walked (legs) and moved the head";
+  for (int id = 1; id <= hal::kJointCount; ++id)
+    EXPECT_FALSE(emu.torqueEnabled(static_cast<std::uint8_t>(id))) << "ID " << id;
+  EXPECT_NE(hwResultLine(r).find("ticks="), std::string::npos);
+}
+
+TEST(SerialBusEpisode, HwRunStopsAtOnceWhenAStopIsRequested) {
+  auto bus = dxl::PtyEmulator::humanoid(dxl::Protocol::V2, 2'000'000);
+  ASSERT_TRUE(bus) << bus.error();
+  HwRunOptions o;
+  o.port = bus.value()->path();
+  o.protocol = dxl::Protocol::V2;
+  o.deadline_margin_s = 0.02;
+  int polls = 0;
+  o.stop = [&polls] { return ++polls > 20; };  // like SIGINT after a few ticks
+  dxl::SteadyClock clock;
+  const HwRunResult r = runOnHardware(defaultScenario(), o, clock);
+  EXPECT_TRUE(r.loop.stopped);
+  EXPECT_GT(r.loop.ticks, 0);
+  for (int id = 1; id <= hal::kJointCount; ++id)
+    EXPECT_FALSE(bus.value()->emulator().torqueEnabled(static_cast<std::uint8_t>(id)));
+}
+
+}  // namespace
+}  // namespace turf::scenarios
