@@ -57,6 +57,14 @@ EpisodeRun runSlalom(std::optional<SerialBusOptions> bus, const std::string& pla
   return run;
 }
 
+/// First tick at which some joint differs by more than limit_rad (-1 when none).
+long firstDivergence(const JointLog& a, const JointLog& b, double limit_rad) {
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k)
+    for (std::size_t j = 0; j < a[k].size(); ++j)
+      if (std::abs(a[k][j] - b[k][j]) > limit_rad) return static_cast<long>(k);
+  return -1;
+}
+
 double maxJointDifference(const JointLog& a, const JointLog& b) {
   double d = 0.0;
   for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k)
@@ -89,9 +97,11 @@ TEST(SerialBusEpisode, SlalomThroughAPtyMatchesTheInProcessRun) {
   const double dq = maxJointDifference(local.joints, bus.joints);
   EXPECT_LT(dq, kJointToleranceRad);
   std::printf("[ figures  ] in-process: %s\n[ figures  ] via bus:    %s\n"
-              "[ figures  ] max |dq| = %.4f rad over %zu ticks; bus cycle mean %.2f ms, max %.2f ms\n",
+              "[ figures  ] max |dq| = %.4f rad over %zu ticks (first tick above the tolerance: %ld); "
+              "bus cycle mean %.2f ms, max %.2f ms\n",
               resultLine(local.result).c_str(), resultLine(bus.result).c_str(), dq,
-              std::min(local.joints.size(), bus.joints.size()), 1e3 * st.mean_cycle_s,
+              std::min(local.joints.size(), bus.joints.size()),
+              firstDivergence(local.joints, bus.joints, kJointToleranceRad), 1e3 * st.mean_cycle_s,
               1e3 * st.max_cycle_s);
 }
 
