@@ -18,6 +18,7 @@ struct ExperimentArgs {
   std::string out;
   double duration_s = 0.0;
   bool per_episode = false;
+  std::vector<std::string> params;
 };
 
 void run(const ExperimentArgs& a) {
@@ -28,6 +29,7 @@ void run(const ExperimentArgs& a) {
   spec.starts = a.starts;
   spec.seeds = scenarios::parseSeedList(a.seeds);
   if (a.duration_s > 0) spec.duration_s = a.duration_s;
+  spec.planner_params = scenarios::parsePlannerParams(a.params);
   for (const auto& st : spec.starts) {
     if (!s.starts.count(st)) throw scenarios::ConfigError("--starts: no start named '" + st + "' in " + s.source);
   }
@@ -57,6 +59,7 @@ void addExperimentCommand(CLI::App& app) {
   cmd->add_option("--starts", args->starts, "Starts, comma separated (default: all)")->delimiter(',');
   cmd->add_option("--seeds", args->seeds, "Seeds, e.g. 1-10,20")->capture_default_str();
   cmd->add_option("--duration", args->duration_s, "Timeout per episode (s)")->check(CLI::PositiveNumber);
+  cmd->add_option("--planner-param", args->params, "Planner parameter KEY=VALUE, repeatable");
   cmd->add_option("--out", args->out, "Directory for episodes.csv and summary.md");
   cmd->add_flag("--per-episode", args->per_episode, "Also write each episode's outputs");
   cmd->callback([args] { run(*args); });

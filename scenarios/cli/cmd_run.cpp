@@ -1,10 +1,13 @@
 // `turf run [SCENARIO] --start S --seed N --out DIR [--via-bus [--protocol 1|2]]`: one headless
 // episode, one result line; --via-bus runs the agent through the Dynamixel HAL on a pty.
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "commands.hpp"
 #include "turf/scenarios/episode.hpp"
+#include "turf/scenarios/experiment.hpp"
+#include "turf/scenarios/yaml_reader.hpp"
 
 namespace turf::cli {
 namespace {
@@ -20,7 +23,9 @@ struct RunArgs {
   bool save_frames = false;
   bool via_bus = false;
   int protocol = 1;
+  std::vector<std::string> params;
 };
+
 
 void run(const RunArgs& a) {
   const scenarios::Scenario s =
@@ -29,6 +34,7 @@ void run(const RunArgs& a) {
   o.start = a.start;
   o.seed = a.seed;
   if (!a.planner.empty()) o.planner = a.planner;
+  o.planner_params = scenarios::parsePlannerParams(a.params);
   if (a.duration_s > 0) o.duration_s = a.duration_s;
   if (a.save_frames) o.frame_interval_s = a.frames_every_s > 0 ? a.frames_every_s : 1.0;
   if (a.via_bus) {
@@ -71,6 +77,8 @@ void addRunCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", args->out, "Directory for pose_log.csv, path.png, result.json, frames/");
   cmd->add_option("--planner", args->planner, "Planner by name (overrides the scenario's)");
+  cmd->add_option("--planner-param", args->params,
+                  "Planner parameter KEY=VALUE, repeatable (e.g. repulsion_range_m=0.3)");
   cmd->add_option("--duration", args->duration_s, "Timeout in simulated seconds (overrides)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--frames", args->save_frames, "Save camera frames as PNG into DIR/frames/");

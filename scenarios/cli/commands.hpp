@@ -11,6 +11,8 @@ void addRunCommand(CLI::App& app);
 void addExperimentCommand(CLI::App& app);
 /// `turf lut train|info|label`: colour tables (cmd_lut.cpp).
 void addLutCommands(CLI::App& app);
+/// `turf perception-eval`: perception graded against ground truth (cmd_perception_eval.cpp).
+void addPerceptionEvalCommands(CLI::App& app);
 /// `turf hw scan` and `turf servo-emulator` (cmd_hw.cpp).
 void addHwCommands(CLI::App& app);
 

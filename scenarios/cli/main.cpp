@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   turf::cli::addRunCommand(app);
   turf::cli::addExperimentCommand(app);
   turf::cli::addLutCommands(app);
+  turf::cli::addPerceptionEvalCommands(app);
   turf::cli::addHwCommands(app);
   try {
     app.parse(argc, argv);

@@ -57,7 +57,16 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
 
   agents::AgentConfig config = scenario.agent;
   config.model = spec.model;
-  if (options.planner) config.planner = *options.planner;
+  if (options.planner && *options.planner != config.planner) {
+    config.planner = *options.planner;
+    config.planner_params.clear();
+  }
+  for (const auto& [key, value] : options.planner_params) config.planner_params[key] = value;
+  try {
+    planning::makePlanner(config.planner, config.limits, config.planner_params);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
   config.goal_in_start = start_pose.inverse().apply(scenario.goal_m);
   agents::Agent agent(config, *robot);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -69,6 +70,20 @@ std::vector<std::uint64_t> parseSeedList(const std::string& text) {
   return seeds;
 }
 
+planning::PlannerParams parsePlannerParams(const std::vector<std::string>& items) {
+  planning::PlannerParams out;
+  for (const std::string& item : items) {
+    const auto eq = item.find('=');
+    char* end = nullptr;
+    const double v = eq == std::string::npos ? 0.0 : std::strtod(item.c_str() + eq + 1, &end);
+    if (eq == std::string::npos || eq == 0 || end == item.c_str() + eq + 1 || *end != '\0') {
+      throw ConfigError("--planner-param: expected KEY=NUMBER, got '" + item + "'");
+    }
+    out[item.substr(0, eq)] = v;
+  }
+  return out;
+}
+
 std::vector<EpisodeResult> runExperiment(const Scenario& scenario, const ExperimentSpec& spec,
                                          const std::function<void(const EpisodeResult&)>& on_episode) {
   std::vector<std::string> starts = spec.starts;
@@ -84,6 +99,7 @@ std::vector<EpisodeResult> runExperiment(const Scenario& scenario, const Experim
         o.seed = seed;
         o.planner = planner;
         o.duration_s = spec.duration_s;
+        o.planner_params = spec.planner_params;
         results.push_back(runEpisode(scenario, o));
         if (on_episode) on_episode(results.back());
       }

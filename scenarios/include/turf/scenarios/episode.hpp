@@ -25,7 +25,9 @@ const char* toString(Outcome o);
 struct EpisodeOptions {
   std::string start;                       ///< named start; empty = scenario default
   std::uint64_t seed = 1;                  ///< episode seed (every random stream derives from it)
-  std::optional<std::string> planner;      ///< overrides the scenario's planner
+  std::optional<std::string> planner;      ///< overrides the scenario's planner (and drops the
+                                           ///< scenario's planner_params if it names another)
+  planning::PlannerParams planner_params;  ///< added to / overriding the planner's parameters
   std::optional<double> duration_s;        ///< overrides the scenario's timeout
   double frame_interval_s = 0.0;           ///< >0: keep a camera frame every this many s
   /// Set: the agent drives the robot through hal::dynamixel::DynamixelRobot over an emulated

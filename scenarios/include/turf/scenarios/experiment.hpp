@@ -19,6 +19,7 @@ struct ExperimentSpec {
   std::vector<std::string> starts;       ///< named starts (empty: all of the scenario's)
   std::vector<std::uint64_t> seeds;      ///< seeds, the same for every arm
   std::optional<double> duration_s;      ///< overrides the scenario's timeout
+  planning::PlannerParams planner_params; ///< passed to every arm (a key an arm lacks is an error)
 };
 
 /// Summary of one (planner, start) cell.
@@ -37,6 +38,9 @@ std::pair<double, double> wilsonInterval(int k, int n);
 
 /// Parses a seed list such as "1-10,20,33"; throws ConfigError on bad text.
 std::vector<std::uint64_t> parseSeedList(const std::string& text);
+
+/// Parses KEY=VALUE items (command-line planner parameters); throws ConfigError on bad text.
+planning::PlannerParams parsePlannerParams(const std::vector<std::string>& items);
 
 /// Runs every episode; `on_episode` is called after each (for progress output).
 std::vector<EpisodeResult> runExperiment(
