@@ -32,7 +32,7 @@ TEST(WorldContact, RobotPlacedTouchingAPostReportsOneBegin) {
   spec.posts[0].position_m = {0.14, 0.0};  // surface at 4 cm: inside the head box
   World world(spec, 5);
   world.robot(0).activate();
-  const auto c = commandsFor(standingPosture(spec.model), 0.0);
+  const auto c = commandsFor(standingPosture(spec.model, spec.robots[0].stand), 0.0);
   int begins = 0;
   for (int k = 0; k < 50; ++k) {
     holdFor(world, c, 1);
@@ -55,7 +55,7 @@ TEST(WorldContact, LeaningIntoAPostBeginsAgainAfterLeavingIt) {
   spec.posts[0].position_m = {0.175, 0.0};  // about 1 cm in front of the head
   World world(spec, 5);
   world.robot(0).activate();
-  holdFor(world, commandsFor(standingPosture(spec.model), 0.0), 5);
+  holdFor(world, commandsFor(standingPosture(spec.model, spec.robots[0].stand), 0.0), 5);
   EXPECT_TRUE(world.newContacts().empty());
   const double free_clearance = world.clearanceToPosts(0);
   EXPECT_GT(free_clearance, 0.0);
@@ -70,7 +70,7 @@ TEST(WorldContact, LeaningIntoAPostBeginsAgainAfterLeavingIt) {
   };
   count(commandsFor(leaning(spec.model, 0.03), 0.0), 60);
   EXPECT_EQ(begins, 1);
-  count(commandsFor(standingPosture(spec.model), 0.0), 60);  // back off: contact ends
+  count(commandsFor(standingPosture(spec.model, spec.robots[0].stand), 0.0), 60);  // back off: contact ends
   EXPECT_EQ(begins, 1);
   count(commandsFor(leaning(spec.model, 0.03), 0.0), 60);  // and touches anew
   EXPECT_EQ(begins, 2);
@@ -131,7 +131,7 @@ TEST(WorldContact, FootPushesTheBall) {
   spec.ball.position_m = {0.16, 0.037};  // clear of the bent knee, 4 cm ahead of the toe
   World world(spec, 5);
   world.robot(0).activate();
-  const auto q0 = standingPosture(spec.model);
+  const auto q0 = standingPosture(spec.model, spec.robots[0].stand);
   const hal::Kinematics kin(spec.model.body);
   const Eigen::Vector3d hl = kin.hipInTorso(hal::Side::Left), hr = kin.hipInTorso(hal::Side::Right);
   const Eigen::Vector3d left{hl.x(), hl.y(), -0.295}, right{hr.x(), hr.y(), -0.295};

@@ -41,7 +41,7 @@ Record run(std::uint64_t seed) {
       if (s.camera)
         rec.camera_bytes.insert(rec.camera_bytes.end(), s.camera->yuyv.begin(),
                                 s.camera->yuyv.end());
-      auto q = standingPosture(world.spec().model);
+      auto q = standingPosture(world.spec().model, world.spec().robots[i].stand);
       q[hal::index(hal::JointId::LHipRoll)] += 0.1 * std::sin(0.2 * k);
       q[hal::index(hal::JointId::RHipRoll)] += 0.1 * std::sin(0.2 * k);
       q[hal::index(hal::JointId::HeadPan)] = 0.5 * std::sin(0.1 * k);

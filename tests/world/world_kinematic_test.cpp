@@ -35,7 +35,7 @@ TEST(WorldKinematic, HoldingStillStaysPutExactly) {
   World world(spec, 3);
   world.robot(0).activate();
   const RobotTruth before = world.truth(0);
-  holdFor(world, commandsFor(standingPosture(spec.model), 0.0), 200);
+  holdFor(world, commandsFor(standingPosture(spec.model, spec.robots[0].stand), 0.0), 200);
   const RobotTruth after = world.truth(0);
   EXPECT_TRUE(after.torso.matrix() == before.torso.matrix());
   EXPECT_TRUE(after.camera.matrix() == before.camera.matrix());
@@ -45,7 +45,7 @@ TEST(WorldKinematic, ShiftingBothSolesBackMovesTheTorsoForward) {
   WorldSpec spec = quietSpec();
   World world(spec, 3);
   world.robot(0).activate();
-  const auto q0 = standingPosture(spec.model);
+  const auto q0 = standingPosture(spec.model, spec.robots[0].stand);
   const Eigen::Vector3d l = hip(spec.model, hal::Side::Left) + Eigen::Vector3d(-0.02, 0, 0);
   const Eigen::Vector3d r = hip(spec.model, hal::Side::Right) + Eigen::Vector3d(-0.02, 0, 0);
   const auto q = withSoles(spec.model, q0, {l.x(), l.y(), -0.295}, {r.x(), r.y(), -0.295});
@@ -61,7 +61,7 @@ TEST(WorldKinematic, ServosRespectTheSpeedLimit) {
   World world(spec, 3);
   hal::Robot& robot = world.robot(0);
   robot.activate();
-  auto q = standingPosture(spec.model);
+  auto q = standingPosture(spec.model, spec.robots[0].stand);
   q[hal::index(hal::JointId::HeadPan)] = 1.0;
   holdFor(world, commandsFor(q, 0.0), 1);
   const double per_tick = spec.model.joint(hal::JointId::HeadPan).max_speed_rad_s * 0.01;
@@ -74,7 +74,7 @@ TEST(WorldKinematic, SteppingOntoTheSwingFootSwitchesStance) {
   WorldSpec spec = quietSpec();
   World world(spec, 3);
   world.robot(0).activate();
-  const auto q0 = standingPosture(spec.model);
+  const auto q0 = standingPosture(spec.model, spec.robots[0].stand);
   const Eigen::Vector3d hl = hip(spec.model, hal::Side::Left);
   const Eigen::Vector3d hr = hip(spec.model, hal::Side::Right);
   const Eigen::Vector3d left{hl.x(), hl.y(), -0.295};
@@ -88,7 +88,7 @@ TEST(WorldKinematic, SteppingOntoTheSwingFootSwitchesStance) {
   testing::moveSoles(world, q0, left, right + up, left, right + up + ahead, 60);
   EXPECT_NEAR(world.truth(0).torso.translation().x(), 0.0, 1e-9);
   // 3. Put it down 5 mm below the left sole: the right foot becomes the stance foot once it
-  //    is 2 mm lower (projected flat onto the ground there), and the body then stands on
+  //    is 0.1 mm lower (planted flat where it was), and the body then stands on
   //    the right leg: torso height = right leg length, the left foot 5 mm in the air.
   testing::moveSoles(world, q0, left, right + up + ahead, left, right + up + ahead + down, 60);
   const Eigen::Vector3d p3 = world.truth(0).torso.translation();
@@ -105,11 +105,33 @@ TEST(WorldKinematic, SteppingOntoTheSwingFootSwitchesStance) {
   EXPECT_NEAR(p4.z(), p3.z(), 1e-6);
 }
 
+TEST(WorldKinematic, AFootLandingWhileSlidingIsPlantedWhereItTouchedDown) {
+  WorldSpec spec = quietSpec();
+  spec.physics.servo_max_speed_scale = 1000.0;  // every target reached within its tick
+  World world(spec, 3);
+  world.robot(0).activate();
+  const auto q0 = standingPosture(spec.model, spec.robots[0].stand);
+  const Eigen::Vector3d hl = hip(spec.model, hal::Side::Left);
+  const Eigen::Vector3d hr = hip(spec.model, hal::Side::Right);
+  const Eigen::Vector3d left{hl.x(), hl.y(), -0.295};
+  const Eigen::Vector3d right{hr.x(), hr.y(), -0.295};
+  const Eigen::Vector3d up(0, 0, 0.001), down(0, 0, -0.001), ahead(0.02, 0, 0);
+  testing::moveSoles(world, q0, left, right, left, right + up, 10);  // right foot 1 mm up
+  EXPECT_NEAR(world.truth(0).torso.translation().x(), 0.0, 1e-9);
+  // One tick: the right sole slides 2 cm forward and from 1 mm above to 1 mm below the left
+  // one. It touched down half way, 1 cm ahead; the body then stands on it, 1 mm higher.
+  testing::moveSoles(world, q0, left, right + up, left, right + down + ahead, 1, 0);
+  const Eigen::Vector3d p = world.truth(0).torso.translation();
+  EXPECT_NEAR(p.x(), -0.01, 1e-9);
+  EXPECT_NEAR(p.y(), 0.0, 1e-9);
+  EXPECT_NEAR(p.z(), 0.296, 1e-9);
+}
+
 TEST(WorldKinematic, ExtremeLegAnglesTipTheBodyOver) {
   WorldSpec spec = quietSpec();
   World world(spec, 3);
   world.robot(0).activate();
-  auto q = standingPosture(spec.model);
+  auto q = standingPosture(spec.model, spec.robots[0].stand);
   // Ankles pitched hard on both feet: the body leans far forward and counts as fallen.
   q[hal::index(hal::JointId::LAnklePitch)] += 1.3;
   q[hal::index(hal::JointId::RAnklePitch)] += 1.3;
@@ -122,7 +144,7 @@ TEST(WorldKinematic, ImuReadsGravityAtRestAndTiltWhenLeaning) {
   World world(spec, 3);
   hal::Robot& robot = world.robot(0);
   robot.activate();
-  auto q = standingPosture(spec.model);
+  auto q = standingPosture(spec.model, spec.robots[0].stand);
   holdFor(world, commandsFor(q, 0.0), 5);
   hal::Sensors s = robot.read();
   EXPECT_TRUE(s.imu.valid);

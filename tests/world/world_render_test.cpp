@@ -27,7 +27,7 @@ std::unique_ptr<World> postAheadWorld() {
   spec.posts[0].position_m = {1.0, 0.0};
   auto world = std::make_unique<World>(spec, 1);
   world->robot(0).activate();
-  auto q = standingPosture(spec.model);
+  auto q = standingPosture(spec.model, spec.robots[0].stand);
   q[hal::index(hal::JointId::HeadTilt)] = kTilt_rad;
   holdFor(*world, commandsFor(q, 0.0), 20);
   return world;
@@ -112,7 +112,7 @@ TEST(WorldRender, FramesArriveAtThirtyHertzWellFormed) {
   World world(quietSpec(), 1);
   hal::Robot& robot = world.robot(0);
   ASSERT_TRUE(robot.activate().ok);
-  const auto q = standingPosture(world.spec().model);
+  const auto q = standingPosture(world.spec().model, world.spec().robots[0].stand);
   int frames = 0;
   std::uint64_t last_seq = 0;
   for (int k = 0; k < 30; ++k) {

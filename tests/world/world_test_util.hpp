@@ -9,10 +9,19 @@
 
 namespace turf::world::testing {
 
-/// A world spec with one robot at the origin facing +x, no ball, no posts, no noise.
+/// The upright stand these tests' geometry is written for: soles flat right under the hips,
+/// torso origin 0.295 m up, no lean (sole targets at z = -0.295 in the torso frame keep it).
+inline StandSpec uprightStand(const hal::RobotModel& model) {
+  const Eigen::Vector3d hip = hal::Kinematics(model.body).hipInTorso(hal::Side::Left);
+  return {0.295, 0.0, hip.x(), hip.y()};
+}
+
+/// A world spec with one robot at the origin facing +x standing upright (uprightStand), no
+/// ball, no posts, no noise.
 inline WorldSpec quietSpec() {
   WorldSpec spec;
   spec.robots = {RobotSpec{}};
+  spec.robots[0].stand = uprightStand(spec.model);
   spec.ball.present = false;
   spec.physics.joint_noise_rad = 0.0;
   spec.physics.gyro_noise_rad_s = 0.0;

@@ -1,4 +1,5 @@
-// Servo speed limit, stance-foot bookkeeping and forward-kinematic posing of one humanoid.
+// Servo speed limit, stance-foot bookkeeping and forward-kinematic posing of one humanoid
+// (the stance rule is explained in humanoid.hpp).
 #include "humanoid.hpp"
 
 #include <algorithm>
@@ -14,6 +15,29 @@ Side otherSide(Side s) {
   return s == Side::Left ? Side::Right : Side::Left;
 }
 
+/// Torso pose over its ground point (origin below it, heading along x) in a standing posture.
+hal::Pose3 torsoOverGround(const StandSpec& stand) {
+  hal::Pose3 torso = hal::Pose3::Identity();
+  torso.translation() = Eigen::Vector3d(0.0, 0.0, stand.body_height_m);
+  torso.linear() =
+      Eigen::AngleAxisd(stand.body_tilt_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  return torso;
+}
+
+/// Ground pose a fraction `s` of the way from a to b, both flattened (x, y, yaw interpolated).
+hal::Pose3 flatBetween(const hal::Pose3& a, const hal::Pose3& b, double s) {
+  const hal::Pose3 fa = flattenToGround(a);
+  const hal::Pose3 fb = flattenToGround(b);
+  const double yaw_a = std::atan2(fa.linear()(1, 0), fa.linear()(0, 0));
+  const double yaw_b = std::atan2(fb.linear()(1, 0), fb.linear()(0, 0));
+  hal::Pose3 out = hal::Pose3::Identity();
+  out.translation() = fa.translation() + s * (fb.translation() - fa.translation());
+  out.linear() =
+      Eigen::AngleAxisd(yaw_a + s * hal::wrapAngle(yaw_b - yaw_a), Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
+  return out;
+}
+
 }  // namespace
 
 hal::Pose3 flattenToGround(const hal::Pose3& pose) {
@@ -25,13 +49,14 @@ hal::Pose3 flattenToGround(const hal::Pose3& pose) {
   return flat;
 }
 
-JointArray Humanoid::standingPosture(const hal::Kinematics& kin) {
+JointArray Humanoid::standingPosture(const hal::Kinematics& kin, const StandSpec& stand) {
   JointArray q{};
+  const hal::Pose3 torso_inverse = torsoOverGround(stand).inverse();
   for (Side side : {Side::Left, Side::Right}) {
-    hal::Pose3 sole = hal::Pose3::Identity();
-    const Eigen::Vector3d hip = kin.hipInTorso(side);
-    sole.translation() = Eigen::Vector3d(hip.x(), hip.y(), -kStandingHeight_m);
-    const auto leg = kin.solveLeg(side, sole);
+    hal::Pose3 sole_on_ground = hal::Pose3::Identity();
+    const double sign = side == Side::Left ? 1.0 : -1.0;
+    sole_on_ground.translation() = Eigen::Vector3d(stand.foot_x_m, sign * stand.foot_y_m, 0.0);
+    const auto leg = kin.solveLeg(side, torso_inverse * sole_on_ground);
     if (leg) hal::Kinematics::legToJoints(side, *leg, q);
   }
   // Arms hang slightly out to the sides with the elbows a little bent forward.
@@ -42,19 +67,22 @@ JointArray Humanoid::standingPosture(const hal::Kinematics& kin) {
   return q;
 }
 
-Humanoid::Humanoid(const hal::RobotModel& model, const hal::Pose2& start)
+Humanoid::Humanoid(const hal::RobotModel& model, const hal::Pose2& start, const StandSpec& stand)
     : model_(model), kin_(model.body) {
-  q_ = standingPosture(kin_);
+  q_ = standingPosture(kin_, stand);
   target_ = q_;
   enabled_.fill(true);
-  // Torso straight above the start point; the left sole is the first planted foot.
+  // Torso origin above the start point, leaning as in the posture, the left sole on the
+  // ground; the left sole is the first planted foot.
   hal::Pose3 torso = hal::Pose3::Identity();
   torso.linear() =
-      Eigen::AngleAxisd(start.heading_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  torso.translation() =
-      Eigen::Vector3d(start.x_m, start.y_m, -soleInTorso(Side::Left).translation().z());
+      Eigen::AngleAxisd(start.heading_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+      torsoOverGround(stand).linear();
+  torso.translation() = Eigen::Vector3d(start.x_m, start.y_m, 0.0);
+  torso.translation().z() = -(torso * soleInTorso(Side::Left)).translation().z();
   stance_ = Side::Left;
   stance_sole_in_world_ = flattenToGround(torso * soleInTorso(stance_));
+  other_sole_in_world_ = torso * soleInTorso(otherSide(stance_));
   pose();
 }
 
@@ -93,17 +121,24 @@ void Humanoid::moveServos(double dt_s, double speed_scale) {
   }
 }
 
-void Humanoid::pose() {
-  // Stance switch: the other sole went more than the hysteresis below the planted one.
+void Humanoid::switchStanceIfOtherSoleLower() {
   const hal::Pose3 stance_sole = soleInTorso(stance_);
   const hal::Pose3 other_sole = soleInTorso(otherSide(stance_));
-  const double other_height_m = (stance_sole.inverse() * other_sole).translation().z();
-  if (other_height_m < -kStanceSwitch_m) {
-    const hal::Pose3 torso = stance_sole_in_world_ * stance_sole.inverse();
-    stance_ = otherSide(stance_);
-    stance_sole_in_world_ = flattenToGround(torso * other_sole);
-  }
+  const double height_m = (stance_sole.inverse() * other_sole).translation().z();
+  if (height_m >= -kStanceSwitch_m) return;
+  // Height of the other sole at the start of the tick: the stance sole is flat at z = 0.
+  const double height_before_m = other_sole_in_world_.translation().z();
+  const double level = std::clamp(height_before_m / (height_before_m - height_m), 0.0, 1.0);
+  // Where the other sole would be had the old stance foot carried the body all tick.
+  const hal::Pose3 carried = stance_sole_in_world_ * stance_sole.inverse() * other_sole;
+  stance_ = otherSide(stance_);
+  stance_sole_in_world_ = flatBetween(other_sole_in_world_, carried, level);
+}
+
+void Humanoid::pose() {
+  switchStanceIfOtherSoleLower();
   torso_in_world_ = stance_sole_in_world_ * soleInTorso(stance_).inverse();
+  other_sole_in_world_ = torso_in_world_ * soleInTorso(otherSide(stance_));
   const hal::LinkPoses in_torso = kin_.linkPoses(q_);
   for (int l = 0; l < hal::kLinkCount; ++l) links_in_world_[l] = torso_in_world_ * in_torso[l];
 }

@@ -1,11 +1,19 @@
 // Kinematic humanoid body (fidelity tier 2). Idea: servos follow their targets under the
 // MX-28 speed limit; the body is then posed by forward kinematics with the stance foot
 // planted: torso_in_world = stance_sole_in_world * inverse(sole_in_torso(stance)). So the
-// robot moves only because its legs moved. Stance = the sole that is lower; a switch happens
-// when the other sole is more than 2 mm below the stance sole (hysteresis), measured in the
-// planted stance sole's frame (= world height, since that sole is flat on the ground; unlike
-// the torso frame, this does not depend on the body tilt). At a switch the new stance sole's
-// pose is projected flat onto the ground (z = 0, yaw only).
+// robot moves only because its legs moved.
+// Stance = the sole that is lower. A switch happens when, after the servos moved, the other
+// sole is more than kStanceSwitch_m below the stance sole, measured in the planted stance
+// sole's frame (= world height, since that sole is flat on the ground; unlike the torso
+// frame, this does not depend on the body tilt). The new stance sole is planted where it was
+// when the two soles were level, interpolated within the tick from the heights before and
+// after it, and projected flat onto the ground (z = 0, yaw only): until that moment the old
+// stance foot carried the body, from then on the new one. A stance foot that lifts off a
+// double support (a walk's next step) was level with the other at the start of the tick, so
+// the other stays exactly where it stood and the lifting foot's first slide does not move the
+// body; a swing foot that lands below the stance sole lands partway through the tick.
+// (Planting the new sole where the moved legs put it instead, with the former 2 mm threshold
+// hit two ticks into the lift, cost about 3% of every step, turn and sidestep.)
 #pragma once
 
 #include <array>
@@ -13,6 +21,7 @@
 #include "turf/hal/kinematics.hpp"
 #include "turf/hal/pose2.hpp"
 #include "turf/hal/robot_model.hpp"
+#include "turf/world/world_spec.hpp"
 
 namespace turf::world::detail {
 
@@ -22,16 +31,18 @@ using JointArray = std::array<double, hal::kJointCount>;
 /// One kinematic humanoid: joint state, servo targets, stance and link poses in the world.
 class Humanoid {
  public:
-  /// Height of the torso origin above the ground in the initial standing posture, m.
-  static constexpr double kStandingHeight_m = 0.295;
-  /// Stance switch hysteresis, m.
-  static constexpr double kStanceSwitch_m = 0.002;
+  /// Stance switch hysteresis, m: against switching back and forth while both soles are on
+  /// the ground. Small, so that a lifting stance foot is given up on its first tick (a walk
+  /// lifts mm per tick): it carries the body while below this, and its slide until then moves
+  /// the body (about 1 um per step for the default walk).
+  static constexpr double kStanceSwitch_m = 1e-4;
 
-  /// A robot standing at `start` (torso ground projection and heading) in the initial posture.
-  Humanoid(const hal::RobotModel& model, const hal::Pose2& start);
+  /// A robot standing at `start` (torso ground projection and heading) in posture `stand`.
+  Humanoid(const hal::RobotModel& model, const hal::Pose2& start, const StandSpec& stand = {});
 
-  /// Crouched standing posture: soles flat under the hips, torso origin 0.295 m up, no tilt.
-  static JointArray standingPosture(const hal::Kinematics& kin);
+  /// Standing posture: soles flat on the ground at (foot_x, +-foot_y) from the torso's ground
+  /// point, torso origin body_height up, leaning body_tilt forward.
+  static JointArray standingPosture(const hal::Kinematics& kin, const StandSpec& stand);
 
   /// Sets one joint's target (already clamped to limits) and whether it is powered.
   void setTarget(int joint, double target_rad, bool enabled);
@@ -61,6 +72,7 @@ class Humanoid {
  private:
   void moveServos(double dt_s, double speed_scale);
   void pose();
+  void switchStanceIfOtherSoleLower();
   hal::Pose3 soleInTorso(hal::Side side) const;
 
   hal::RobotModel model_;
@@ -71,6 +83,7 @@ class Humanoid {
   std::array<bool, hal::kJointCount> enabled_{};
   hal::Side stance_ = hal::Side::Left;
   hal::Pose3 stance_sole_in_world_ = hal::Pose3::Identity();
+  hal::Pose3 other_sole_in_world_ = hal::Pose3::Identity();  // as of the last pose()
   hal::Pose3 torso_in_world_ = hal::Pose3::Identity();
   hal::LinkPoses links_in_world_{};
 };

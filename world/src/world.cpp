@@ -88,7 +88,7 @@ struct World::Impl {
     std::vector<hal::LinkPoses> links;
     for (int i = 0; i < static_cast<int>(spec.robots.size()); ++i) {
       const RobotSpec& r = spec.robots[i];
-      bodies.push_back(std::make_unique<Humanoid>(spec.model, r.start));
+      bodies.push_back(std::make_unique<Humanoid>(spec.model, r.start, r.stand));
       robots.push_back(std::make_unique<detail::SimRobot>(r.name, spec.model, *bodies.back(),
                                                           spec.physics, seed, i));
       links.push_back(bodies.back()->linksInWorld());
@@ -204,8 +204,9 @@ struct World::Impl {
   }
 };
 
-std::array<double, hal::kJointCount> standingPosture(const hal::RobotModel& model) {
-  return Humanoid::standingPosture(hal::Kinematics(model.body));
+std::array<double, hal::kJointCount> standingPosture(const hal::RobotModel& model,
+                                                     const StandSpec& stand) {
+  return Humanoid::standingPosture(hal::Kinematics(model.body), stand);
 }
 
 World::World(const WorldSpec& spec, std::uint64_t seed)

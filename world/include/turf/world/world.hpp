@@ -71,10 +71,11 @@ struct RobotTruth {
   bool fallen = false;                   ///< torso tilt beyond 60 deg or torso below 0.12 m
 };
 
-/// Initial joint positions of every simulated humanoid: a crouched standing posture with
-/// both soles flat under the hips, the torso origin 0.295 m above the ground and no tilt,
-/// arms slightly out, head straight (by JointId index, rad).
-std::array<double, hal::kJointCount> standingPosture(const hal::RobotModel& model);
+/// Initial joint positions of a simulated humanoid standing as `stand` says (default: the
+/// walk's crouch, torso origin 0.26 m up and leaning 20 deg forward, soles flat on the
+/// ground), arms slightly out, head straight (by JointId index, rad).
+std::array<double, hal::kJointCount> standingPosture(const hal::RobotModel& model,
+                                                     const StandSpec& stand = {});
 
 /// A whole simulated world. Not thread-safe; many worlds may live in one process.
 class World {
