@@ -78,6 +78,11 @@ hal::Status Agent::tick() {
   telemetry_.time_s = sensors.time_s;
   ++telemetry_.ticks;
 
+  // Odometry first: the sensors show the motion the walk commanded up to the previous tick,
+  // so walk translation and IMU heading refer to the same instant.
+  const hal::Pose2 moved = updateOdometry(sensors);
+  if (vision_) vision_->applyOdometry(moved);
+
   if (sensors.camera) {
     last_frame_ = sensors.camera;
     ++telemetry_.frames;
@@ -105,8 +110,6 @@ hal::Status Agent::tick() {
   const WalkOutput legs = walk_.update(dt_s);
   if (!legs.ik_ok) ++telemetry_.ik_failures;
   telemetry_.steps = walk_.stepCount();
-  const hal::Pose2 moved = updateOdometry(sensors);
-  if (vision_) vision_->applyOdometry(moved);
   return robot_.write(composeCommands(legs, sensors.time_s));
 }
 

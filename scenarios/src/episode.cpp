@@ -96,6 +96,11 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   while (!done) {
     const hal::Status wrote = agent.tick();
     if (!wrote.ok) throw std::runtime_error("robot write failed: " + wrote.message);
+    // Log belief and truth of the same instant: the state the agent has just sensed.
+    if (world.time() + 1e-9 >= next_log_t) {
+      r.poses.push_back({world.time(), world.truth(0).base, start_pose * agent.telemetry().odometry});
+      next_log_t += log_period;
+    }
     const auto s0 = std::chrono::steady_clock::now();
     if (bus) bus->step(); else world.step();
     in_step += std::chrono::steady_clock::now() - s0;
@@ -105,10 +110,6 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
     r.path_length_m += (truth.base.position() - last_truth.position()).norm();
     last_truth = truth.base;
     r.min_clearance_m = std::min(r.min_clearance_m, world.clearanceToPosts(0));
-    if (t + 1e-9 >= next_log_t) {
-      r.poses.push_back({t, truth.base, start_pose * agent.telemetry().odometry});
-      next_log_t += log_period;
-    }
     if (options.frame_interval_s > 0 && agent.telemetry().frames != last_frame_count &&
         t + 1e-9 >= next_frame_t && agent.lastFrame()) {
       r.frames.push_back(*agent.lastFrame());
@@ -144,7 +145,6 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
     }
   }
   agent.stop();
-  r.poses.push_back({world.time(), world.truth(0).base, start_pose * agent.telemetry().odometry});
   r.sim_time_s = world.time();
   r.camera_frames = agent.telemetry().frames;
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

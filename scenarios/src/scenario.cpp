@@ -243,6 +243,12 @@ Scenario parseRoot(const YAML::Node& root, const std::string& file) {
   r.finish();
   s.world.robots = {world::RobotSpec{}};
   s.world.robots[0].start = s.starts.at(s.default_start);
+  // Start in the walk's own crouch so the first command does not jump the body.
+  world::StandSpec& stand = s.world.robots[0].stand;
+  stand.body_height_m = s.agent.walk.body_height_m;
+  stand.body_tilt_rad = s.agent.walk.body_tilt_rad;
+  stand.foot_x_m = s.agent.walk.foot_x_m;
+  stand.foot_y_m = s.agent.walk.foot_y_m;
   return s;
 }
 
