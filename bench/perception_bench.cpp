@@ -81,6 +81,17 @@ const Scene& scene() {
   return s;
 }
 
+// Baseline for the ratios: reading every byte of one 320x240 YUYV frame once (a checksum).
+void BM_ReadYuyvFrameBaseline(benchmark::State& state) {
+  const Scene& s = scene();
+  for (auto _ : state) {
+    std::uint64_t sum = 0;
+    for (const std::uint8_t b : s.frame.yuyv) sum += b;
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_ReadYuyvFrameBaseline);
+
 void BM_PerceptionLabel(benchmark::State& state) {
   const Scene& s = scene();
   LabelImage a, b;
