@@ -33,10 +33,18 @@ VelocityCommand steerToward(const Eigen::Vector2d& goal_in_body, const MotionLim
   return cmd;
 }
 
+Eigen::Vector2d goalInBody(const PlanRequest& request) {
+  return request.robot_in_odom.inverse().apply(request.goal_in_odom);
+}
+
+bool withinGoalTolerance(const Eigen::Vector2d& goal_in_body, const MotionLimits& limits) {
+  return goal_in_body.norm() < limits.goal_tolerance_m;
+}
+
 PlanResult GoToGoalPlanner::plan(const PlanRequest& request) {
   PlanResult result;
-  const Eigen::Vector2d goal_in_body = request.robot_in_odom.inverse().apply(request.goal_in_odom);
-  if (goal_in_body.norm() < limits_.goal_tolerance_m) {
+  const Eigen::Vector2d goal_in_body = goalInBody(request);
+  if (withinGoalTolerance(goal_in_body, limits_)) {
     result.status = PlanStatus::GoalReached;
     return result;
   }

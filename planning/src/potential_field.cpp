@@ -51,8 +51,8 @@ VelocityCommand fieldCommand(const FieldVector& field, double goal_bearing_rad,
 
 PlanResult PotentialFieldPlanner::plan(const PlanRequest& request) {
   PlanResult result;
-  const Eigen::Vector2d goal_in_body = request.robot_in_odom.inverse().apply(request.goal_in_odom);
-  if (goal_in_body.norm() < limits_.goal_tolerance_m) {
+  const Eigen::Vector2d goal_in_body = goalInBody(request);
+  if (withinGoalTolerance(goal_in_body, limits_)) {
     result.status = PlanStatus::GoalReached;
     return result;
   }

@@ -95,6 +95,12 @@ class GoToGoalPlanner final : public Planner {
   MotionLimits limits_;
 };
 
+/// The goal in the robot's body frame (x forward, y left), from a request's odometry poses.
+Eigen::Vector2d goalInBody(const PlanRequest& request);
+
+/// True when the goal lies within the limits' goal tolerance (the planner should stand still).
+bool withinGoalTolerance(const Eigen::Vector2d& goal_in_body, const MotionLimits& limits);
+
 /// Velocity toward a goal bearing with the limits applied: forward speed falls as the bearing
 /// grows, turn rate proportional to bearing. Shared by reactive planners.
 VelocityCommand steerToward(const Eigen::Vector2d& goal_in_body, const MotionLimits& limits);
