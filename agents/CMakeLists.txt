@@ -2,6 +2,7 @@
 add_library(turf_agents
   src/agent.cpp
   src/balance.cpp
+  src/dribble.cpp
   src/fall_detector.cpp
   src/game_state.cpp
   src/head_control.cpp

@@ -7,6 +7,7 @@ set(TURF_TEST_SOURCES
   agents/fall_detector_test.cpp
   agents/game_state_test.cpp
   agents/balance_test.cpp
+  agents/dribble_test.cpp
   agents/walk_engine_test.cpp
   hal/dynamixel_bus_test.cpp
   hal/dynamixel_codec_test.cpp

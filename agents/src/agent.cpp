@@ -54,6 +54,7 @@ const core::ParamSchema<AgentConfig>& agentParamSchema() {
         .group("vision", &AgentConfig::vision, visionParamSchema())
         .group("follower", &AgentConfig::follower, planning::pathFollowerParamSchema())
         .group("roles", &AgentConfig::roles, roleParamSchema())
+        .group("dribble", &AgentConfig::dribble, dribbleParamSchema())
         .group("balance", &AgentConfig::balance, balanceParamSchema())
         .group("fall", &AgentConfig::fall, fallParamSchema())
         .group("game", &AgentConfig::game, gameRuleParamSchema());
@@ -85,6 +86,13 @@ Agent::Agent(const AgentConfig& config, hal::Robot& robot)
       follower_(config.follower) {
   if (config.vision.enabled) {
     vision_ = std::make_unique<VisionPipeline>(config.vision, config.model.body);
+  }
+  if (config.role == Role::Dribbler) {
+    // the ball's planner: the same planner and parameters, its own random stream
+    planning::PlannerContext ball = plannerContext(config);
+    ball.seed = config.seed ^ 0x9e3779b97f4a7c15ULL;
+    ball.robot_radius_m = config.robot_radius_m + config.dribble.path_margin_m;
+    ball_planner_ = plannerRegistry().make(config.planner, ball, config.planner_params);
   }
   if (config.balance.enabled || config.fall.enabled) {
     motion_ =
@@ -158,13 +166,72 @@ void Agent::lookAtBall(double time_s, HeadTarget& head, bool search) const {
     head.tilt_rad = 0.25;
     return;
   }
-  // look at the ball: pan to its bearing, tilt so the camera (about 0.45 m up, leaning with
-  // the torso) points at it
-  const Eigen::Vector2d b = poseInField().inverse().apply(telemetry_.ball.in_field);
+  lookAt(telemetry_.ball.in_field, head);
+}
+
+void Agent::lookAt(const Eigen::Vector2d& point_in_field, HeadTarget& head) const {
+  // pan to its bearing, tilt so the camera (about 0.45 m up, leaning with the torso) points at it
+  const Eigen::Vector2d b = poseInField().inverse().apply(point_in_field);
   const double distance = std::max(0.15, b.norm());
   head.pan_rad = std::clamp(std::atan2(b.y(), b.x()), -1.4, 1.4);
   head.tilt_rad =
       std::clamp(std::atan2(0.45, distance) - config_.walk.stance.body_tilt_rad, -0.5, 1.0);
+}
+
+Eigen::Vector2d Agent::ballTravel(const perception::GridSnapshotPtr& map, double time_s) {
+  // the chosen planner, run from the ball toward the goal over the agent's own grid
+  const Eigen::Vector2d ball = config_.start_in_field.inverse().apply(telemetry_.ball.in_field);
+  planning::PlanRequest request;
+  request.robot_in_odom = hal::Pose2{ball.x(), ball.y(),
+                                     std::atan2(ball_travel_in_odom_.y(), ball_travel_in_odom_.x())};
+  request.goal_in_odom = config_.goal_in_start;
+  request.time_s = time_s;
+  request.map = map;
+  const auto p0 = std::chrono::steady_clock::now();
+  const planning::PlanResult plan = ball_planner_->plan(request);
+  telemetry_.plan_wall_s +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+  telemetry_.ball_path_odom = plan.path_odom;
+  if (plan.status == planning::PlanStatus::GoalReached) {
+    ball_travel_in_odom_ = travelDirection({}, ball, config_.goal_in_start, 0.0);
+  } else if (plan.status == planning::PlanStatus::Ok) {
+    if (plan.path_odom.size() >= 2) {
+      ball_travel_in_odom_ = travelDirection(plan.path_odom, ball, config_.goal_in_start,
+                                             config_.dribble.lookahead_m);
+    } else if (plan.command) {
+      // a reactive planner: where its command would carry the ball in half a second
+      const planning::VelocityCommand& c = *plan.command;
+      const double heading = request.robot_in_odom.heading_rad + 0.5 * c.omega_rad_s +
+                             std::atan2(c.vy_m_s, std::max(c.vx_m_s, 1e-3));
+      ball_travel_in_odom_ = Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    }
+  }  // no path, start or goal occupied, timeout: keep the last line of travel
+  return hal::Pose2{0.0, 0.0, config_.start_in_field.heading_rad}.apply(ball_travel_in_odom_);
+}
+
+Eigen::Vector2d Agent::dribbleGoal(double time_s, HeadTarget& head, bool& hold,
+                                   const perception::GridSnapshotPtr& map,
+                                   std::optional<planning::VelocityCommand>& direct) {
+  const hal::Pose2 me = poseInField();
+  const BallBelief& ball = telemetry_.ball;
+  if (!ball.known || ball.age_s > config_.roles.ball_lost_s) {
+    telemetry_.play_phase = "search";
+    telemetry_.ball_path_odom.clear();
+    hold = true;
+    lookAtBall(time_s, head, true);
+    return telemetry_.odometry.position();
+  }
+  const Eigen::Vector2d travel = ballTravel(map, time_s);
+  const Eigen::Vector2d target = config_.start_in_field.apply(config_.goal_in_start);
+  const DribbleDecision d = decideDribble(config_.dribble, me, ball.in_field, travel, target,
+                                          limits_, telemetry_.play_phase == "dribble");
+  telemetry_.play_phase = d.phase;
+  lookAt(d.look_at_in_field, head);
+  if (d.direct) {
+    direct = d.command;
+    return telemetry_.odometry.position();
+  }
+  return config_.start_in_field.inverse().apply(d.target_in_field);
 }
 
 Eigen::Vector2d Agent::playGoal(double time_s, HeadTarget& head, bool& hold, double keep_away_m) {
@@ -226,6 +293,9 @@ hal::Status Agent::tick() {
   Eigen::Vector2d goal = config_.goal_in_start;
   bool hold = false;
   if (config_.role != Role::None) updateBallBelief(dt_s);
+  const perception::GridSnapshotPtr map =
+      vision_ ? std::make_shared<const perception::GridSnapshot>(vision_->grid()) : nullptr;
+  std::optional<planning::VelocityCommand> direct;  // dribbling drives some phases itself
   // the game state, when there is one, decides whether it plays, stands or takes its position
   const GameDirective directive =
       game_ ? gameDirective(*game_, config_.team_number, config_.player_number, config_.game)
@@ -235,7 +305,9 @@ hal::Status Agent::tick() {
   std::optional<double> face_heading_rad;  // READY: its position's heading
   bool at_spot = false;                    // READY: at its position
   if (directive.action == GameAction::Play) {
-    if (config_.role != Role::None)
+    if (config_.role == Role::Dribbler)
+      goal = dribbleGoal(sensors.time_s, head, hold, map, direct);
+    else if (config_.role != Role::None)
       goal = playGoal(sensors.time_s, head, hold, directive.keep_away_m);
   } else {
     if (config_.role != Role::None) lookAtBall(sensors.time_s, head, false);
@@ -258,12 +330,16 @@ hal::Status Agent::tick() {
     telemetry_.command = {};
     telemetry_.path_odom.clear();
     telemetry_.goal_reached = false;
+  } else if (direct) {
+    telemetry_.command = *direct;
+    telemetry_.path_odom.clear();
+    telemetry_.goal_reached = false;
   } else {
     planning::PlanRequest request;
     request.robot_in_odom = telemetry_.odometry;
     request.goal_in_odom = goal;
     request.time_s = sensors.time_s;
-    if (vision_) request.map = std::make_shared<const perception::GridSnapshot>(vision_->grid());
+    request.map = map;
     const auto p0 = std::chrono::steady_clock::now();
     const planning::PlanResult plan = planner_->plan(request);
     telemetry_.plan_wall_s +=

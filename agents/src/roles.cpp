@@ -66,6 +66,8 @@ const char* toString(Role r) {
       return "defender";
     case Role::Goalkeeper:
       return "goalkeeper";
+    case Role::Dribbler:
+      return "dribbler";
   }
   return "?";
 }
@@ -94,6 +96,7 @@ PlayDecision decidePlay(Role role, const RoleParams& p, const FieldKnowledge& f,
     case Role::Goalkeeper:
       return goalkeeper(p, f, ball);
     case Role::None:
+    case Role::Dribbler:  // the agent drives dribbling itself (dribble.hpp)
       break;
   }
   PlayDecision d;

@@ -36,6 +36,16 @@ scenarios::AgentOverrides agentOverrides(const std::string& planner,
   return o;
 }
 
+void applyBehaviourFlag(const scenarios::Scenario& scenario, const std::string& text,
+                        scenarios::AgentOverrides& overrides) {
+  if (text.empty()) return;
+  overrides.behaviour = scenarios::parseBehaviour(text);
+  if (!overrides.behaviour)
+    throw core::ConfigError("--behaviour: unknown behaviour '" + text +
+                            "' (known: navigate, dribble)");
+  scenarios::effectiveBehaviour(scenario, overrides);
+}
+
 void applyFidelityFlag(scenarios::Scenario& scenario, const std::string& text) {
   if (text.empty()) return;
   const std::optional<world::Fidelity> tier = scenarios::parseFidelity(text);

@@ -36,6 +36,16 @@ scenarios::AgentOverrides agentOverrides(const std::string& planner,
                                          const std::vector<std::string>& planner_params,
                                          const std::string& lut);
 
+/// Help text of the --behaviour flag.
+inline constexpr const char* kBehaviourHelp =
+    "The robot's task: navigate (walk to the goal) or dribble (bring the ball to the goal; the "
+    "scenario needs a ball). Default: the scenario's";
+
+/// Applies a --behaviour value ("" = keep the scenario's) to `overrides`; throws
+/// core::ConfigError for an unknown behaviour or dribbling without a ball.
+void applyBehaviourFlag(const scenarios::Scenario& scenario, const std::string& text,
+                        scenarios::AgentOverrides& overrides);
+
 /// Help text of the --fidelity flag.
 inline constexpr const char* kFidelityHelp =
     "Fidelity tier of every robot: kinematic (posed by kinematics, fast) or dynamic (Bullet "

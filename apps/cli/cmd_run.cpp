@@ -25,6 +25,7 @@ struct RunArgs {
   std::string duration;
   std::string frames_every;
   std::string fidelity;
+  std::string behaviour;
   bool save_frames = false;
   bool via_bus = false;
   int protocol = 1;
@@ -49,6 +50,7 @@ void run(const RunArgs& a) {
   scenarios::findStart(s, a.start);
   o.seed = scenarios::parseSeed(a.seed, "--seed");
   o.overrides = agentOverrides(a.planner, a.params, a.lut);
+  applyBehaviourFlag(s, a.behaviour, o.overrides);
   scenarios::makeAgentConfig(s, scenarios::findStart(s, a.start), o.overrides, o.seed);
   if (!a.duration.empty()) o.duration_s = durationFlag(a.duration);
   if (!a.frames_every.empty() && !a.save_frames)
@@ -111,6 +113,7 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--duration", args->duration,
                   "Timeout in simulated seconds, 0.1..3600 (overrides the scenario's)");
   cmd->add_option("--fidelity", args->fidelity, kFidelityHelp);
+  cmd->add_option("--behaviour", args->behaviour, kBehaviourHelp);
   cmd->add_flag("--frames", args->save_frames, "Save camera frames as PNG into DIR/frames/");
   cmd->add_option("--frames-every", args->frames_every,
                   "With --frames: seconds between saved frames (default 1)");

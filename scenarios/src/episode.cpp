@@ -30,14 +30,17 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   const hal::Pose2 start_pose = findStart(scenario, start);
   const agents::AgentConfig config =
       makeAgentConfig(scenario, start_pose, options.overrides, options.seed);
-  const world::WorldSpec spec = episodeWorld(scenario, start_pose);
+  world::WorldSpec spec = episodeWorld(scenario, start_pose);
+  if (const auto ball = scenario.start_balls.find(start); ball != scenario.start_balls.end())
+    spec.ball.position_m = ball->second;
+  const bool dribble = effectiveBehaviour(scenario, options.overrides) == Behaviour::Dribble;
   std::unique_ptr<Backend> backend = options.backend
                                          ? options.backend(spec, options.seed)
                                          : std::make_unique<SimBackend>(spec, options.seed);
 
   EpisodeLimits limits = scenario.limits;
   if (options.duration_s) limits.duration_s = *options.duration_s;
-  Referee referee(limits, {RobotTask{scenario.goal_m}});
+  Referee referee(limits, {RobotTask{scenario.goal_m, dribble}});
   RunOptions ro;
   ro.duration_s = limits.duration_s;
   ro.pose_log_rate_hz = limits.pose_log_rate_hz;
@@ -66,6 +69,9 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   r.min_clearance_m = record.min_clearance_m;
   r.contacts = record.contacts;
   r.contact_log = record.contact_log;
+  r.behaviour = toString(dribble ? Behaviour::Dribble : Behaviour::Navigate);
+  r.ball_post_contacts = record.ball_post_contacts;
+  if (dribble) r.ball_to_goal_m = record.ball_to_goal_m;
   r.poses = robot.poses;
   r.planned_paths = robot.planned_paths;
   r.frames = robot.frames;
@@ -88,7 +94,13 @@ std::string resultLine(const EpisodeResult& r) {
                 r.stopped ? "interrupted" : toString(r.outcome), ttg, r.path_length_m,
                 r.min_clearance_m, r.contacts, r.sim_time_s, r.start.c_str(),
                 static_cast<unsigned long long>(r.seed), r.planner.c_str());
-  return buf;
+  std::string line = buf;
+  if (r.ball_to_goal_m) {
+    std::snprintf(buf, sizeof buf, " behaviour=dribble ball_to_goal_m=%.3f ball_post_contacts=%d",
+                  *r.ball_to_goal_m, r.ball_post_contacts);
+    line += buf;
+  }
+  return line;
 }
 
 }  // namespace turf::scenarios

@@ -96,9 +96,13 @@ void writePathPlot(const Scenario& s, const EpisodeResult& r, const std::filesys
     max_y = std::max(max_y, y + pad);
   };
   for (const auto& p : s.world.posts) include(p.position_m.x(), p.position_m.y(), 0.3);
+  const bool dribble = r.ball_to_goal_m.has_value();
   for (const auto& p : r.poses) include(p.truth.x_m, p.truth.y_m, 0.2);
+  if (dribble)
+    for (const auto& p : r.poses)
+      if (p.ball_m) include(p.ball_m->x(), p.ball_m->y(), 0.2);
   const PlotFrame f{min_x, max_y, 160.0, 50};
-  constexpr int kLegendRows = 3, kLegendRowPx = 20;
+  const int kLegendRows = dribble ? 4 : 3, kLegendRowPx = 20;
   const int plot_bottom = f.toPx(min_x, min_y).y;
   const int legend_top = plot_bottom + 44;
   const int width = std::max(f.toPx(max_x, min_y).x + f.margin_px, 760);
@@ -115,8 +119,9 @@ void writePathPlot(const Scenario& s, const EpisodeResult& r, const std::filesys
   }
   const cv::Point goal = f.toPx(s.goal_m.x(), s.goal_m.y());
   cv::drawMarker(img, goal, goal_colour, cv::MARKER_CROSS, 18, 2);
-  cv::circle(img, goal, static_cast<int>(s.limits.goal_tolerance_m * f.px_per_m), goal_colour, 1,
-             cv::LINE_AA);
+  if (!dribble)  // dribbling: the ball's tolerance counts (drawn below)
+    cv::circle(img, goal, static_cast<int>(s.limits.goal_tolerance_m * f.px_per_m), goal_colour,
+               1, cv::LINE_AA);
 
   // Planned paths of the path planners (green, thin; start frame): each new path as it changed.
   const cv::Scalar planned_colour(90, 200, 90);
@@ -124,6 +129,20 @@ void writePathPlot(const Scenario& s, const EpisodeResult& r, const std::filesys
     for (std::size_t i = 1; i < path.size(); ++i)
       cv::line(img, f.toPx(path[i - 1].x(), path[i - 1].y()), f.toPx(path[i].x(), path[i].y()),
                planned_colour, 1, cv::LINE_AA);
+  }
+
+  // Dribbling: the ball's true track (orange rings) and the ball's goal tolerance (dashed).
+  const cv::Scalar ball_colour(0, 120, 250);
+  if (dribble) {
+    for (const auto& p : r.poses)
+      if (p.ball_m) cv::circle(img, f.toPx(p.ball_m->x(), p.ball_m->y()), 4, ball_colour, 1,
+                               cv::LINE_AA);
+    const int radius = static_cast<int>(s.limits.ball_goal_tolerance_m * f.px_per_m);
+    std::vector<cv::Point> ring;
+    for (int k = 0; k <= 64; ++k)
+      ring.push_back(goal + cv::Point(cvRound(radius * std::cos(k * CV_PI / 32)),
+                                      cvRound(radius * std::sin(k * CV_PI / 32))));
+    dashedPolyline(img, ring, ball_colour, 1, 6.0, 4.0);
   }
 
   // Truth as blue dots at the log rate (as in the paper), then odometry on top as an orange
@@ -135,6 +154,7 @@ void writePathPlot(const Scenario& s, const EpisodeResult& r, const std::filesys
   for (const auto& p : r.poses) odom.push_back(f.toPx(p.odometry.x_m, p.odometry.y_m));
   dashedPolyline(img, odom, odom_colour, 2, 7.0, 5.0);
   for (const auto& c : r.contact_log) {
+    if (!isCollision(c.kind)) continue;  // touching the ball is not a collision
     cv::drawMarker(img, f.toPx(c.point_m.x(), c.point_m.y()), contact_colour,
                    cv::MARKER_TILTED_CROSS, 16, 2);
   }
@@ -163,7 +183,7 @@ void writePathPlot(const Scenario& s, const EpisodeResult& r, const std::filesys
   entry(2, 2, "planned path (each replan)", [&](cv::Point p) {
     cv::line(img, p + cv::Point(-10, 0), p + cv::Point(10, 0), planned_colour, 1, cv::LINE_AA);
   });
-  entry(0, 2, "contact", [&](cv::Point p) {
+  entry(0, 2, "collision (robot)", [&](cv::Point p) {
     cv::drawMarker(img, p, contact_colour, cv::MARKER_TILTED_CROSS, 12, 2);
   });
   entry(1, 0, "goal",
@@ -171,11 +191,23 @@ void writePathPlot(const Scenario& s, const EpisodeResult& r, const std::filesys
   char tolerance[64];
   std::snprintf(tolerance, sizeof tolerance, "goal tolerance (%.2f m radius)",
                 s.limits.goal_tolerance_m);
-  entry(1, 1, tolerance, [&](cv::Point p) { cv::circle(img, p, 7, goal_colour, 1, cv::LINE_AA); });
+  if (!dribble)
+    entry(1, 1, tolerance,
+          [&](cv::Point p) { cv::circle(img, p, 7, goal_colour, 1, cv::LINE_AA); });
   entry(2, 0, "obstacle post",
         [&](cv::Point p) { cv::circle(img, p, 6, post_colour, cv::FILLED, cv::LINE_AA); });
   entry(2, 1, "goalpost (slalom marker)",
         [&](cv::Point p) { cv::circle(img, p, 6, goalpost_colour, cv::FILLED, cv::LINE_AA); });
+  if (dribble) {
+    entry(0, 3, "ball (truth, at the log rate)",
+          [&](cv::Point p) { cv::circle(img, p, 4, ball_colour, 1, cv::LINE_AA); });
+    char ball_tol[64];
+    std::snprintf(ball_tol, sizeof ball_tol, "ball goal tolerance (%.2f m radius)",
+                  s.limits.ball_goal_tolerance_m);
+    entry(1, 3, ball_tol, [&](cv::Point p) {
+      dashedPolyline(img, {p + cv::Point(-10, 0), p + cv::Point(10, 0)}, ball_colour, 1, 6, 4);
+    });
+  }
   char scale[64];
   std::snprintf(scale, sizeof scale, "grid 0.5 m; 1 m = %.0f px", f.px_per_m);
   entry(1, 2, scale, [](cv::Point) {});
@@ -184,14 +216,21 @@ void writePathPlot(const Scenario& s, const EpisodeResult& r, const std::filesys
 
 }  // namespace
 
-std::string poseLogCsv(const std::vector<PoseSample>& poses) {
-  std::string out = "t_s,x_m,y_m,heading_rad,odom_x_m,odom_y_m,odom_heading_rad\n";
+std::string poseLogCsv(const std::vector<PoseSample>& poses, bool with_ball) {
+  std::string out = "t_s,x_m,y_m,heading_rad,odom_x_m,odom_y_m,odom_heading_rad";
+  out += with_ball ? ",ball_x_m,ball_y_m\n" : "\n";
   char line[256];
   for (const PoseSample& p : poses) {
-    std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", p.t_s, p.truth.x_m,
+    std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f", p.t_s, p.truth.x_m,
                   p.truth.y_m, p.truth.heading_rad, p.odometry.x_m, p.odometry.y_m,
                   p.odometry.heading_rad);
     out += line;
+    if (with_ball) {
+      const Eigen::Vector2d b = p.ball_m.value_or(Eigen::Vector2d(NAN, NAN));
+      std::snprintf(line, sizeof line, ",%.4f,%.4f", b.x(), b.y());
+      out += line;
+    }
+    out += '\n';
   }
   return out;
 }
@@ -208,6 +247,11 @@ std::string resultJson(const EpisodeResult& r) {
   j["path_length_m"] = r.path_length_m;
   j["min_clearance_m"] = r.min_clearance_m;
   j["contacts"] = r.contacts;
+  j["behaviour"] = r.behaviour;
+  if (r.ball_to_goal_m) {
+    j["ball_to_goal_m"] = *r.ball_to_goal_m;
+    j["ball_post_contacts"] = r.ball_post_contacts;
+  }
   j["sim_time_s"] = r.sim_time_s;
   j["camera_frames"] = r.camera_frames;
   nlohmann::json contacts = nlohmann::json::array();
@@ -233,7 +277,8 @@ void writeCameraPng(const hal::CameraFrame& frame, const std::filesystem::path& 
 void writeEpisodeOutputs(const Scenario& scenario, const EpisodeResult& r,
                          const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
-  core::writeFileAtomically(dir / "pose_log.csv", poseLogCsv(r.poses));
+  core::writeFileAtomically(dir / "pose_log.csv",
+                            poseLogCsv(r.poses, r.ball_to_goal_m.has_value()));
   writePathPlot(scenario, r, dir / "path.png");
   core::writeFileAtomically(dir / "result.json", resultJson(r));
   if (!r.frames.empty()) {

@@ -99,7 +99,14 @@ void Referee::observe(const world::World& world) {
         collided[static_cast<std::size_t>(i)] = true;
       }
     }
-    if (!involved) other_contacts_.push_back(c);
+    if (!involved) {
+      other_contacts_.push_back(c);
+      if (c.kind == world::ContactKind::BallPost)
+        for (int i = 0; i < n; ++i)
+          if (tasks_[static_cast<std::size_t>(i)].ball_to_goal &&
+              !records_[static_cast<std::size_t>(i)].outcome)
+            ++records_[static_cast<std::size_t>(i)].ball_post_contacts;
+    }
   }
   for (int i = 0; i < n; ++i) {
     RobotRecord& r = records_[static_cast<std::size_t>(i)];
@@ -109,11 +116,22 @@ void Referee::observe(const world::World& world) {
         (truth.base.position() - last_truth_[static_cast<std::size_t>(i)].position()).norm();
     last_truth_[static_cast<std::size_t>(i)] = truth.base;
     r.min_clearance_m = std::min(r.min_clearance_m, world.clearanceToPosts(i));
-    const auto& goal = tasks_[static_cast<std::size_t>(i)].goal_m;
-    const double distance = goal ? (truth.base.position() - *goal).norm() : 0.0;
+    const RobotTask& task = tasks_[static_cast<std::size_t>(i)];
+    const auto& goal = task.goal_m;
+    bool arrived = false;
+    double distance = 0.0;
+    if (goal && task.ball_to_goal) {
+      distance = (world.ballPosition().head<2>() - *goal).norm();
+      r.ball_to_goal_m = distance;
+      arrived = distance <= limits_.ball_goal_tolerance_m &&
+                world.ballVelocity().norm() < limits_.ball_rest_m_s;
+    } else if (goal) {
+      distance = (truth.base.position() - *goal).norm();
+      arrived = distance <= limits_.goal_tolerance_m;
+    }
     if (truth.physics_error) {
       decide(i, Outcome::PhysicsError, t);
-    } else if (goal && distance <= limits_.goal_tolerance_m) {
+    } else if (arrived) {
       decide(i, Outcome::Reached, t);
     } else if (collided[static_cast<std::size_t>(i)] && limits_.stop_on_collision) {
       decide(i, Outcome::Collision, t);

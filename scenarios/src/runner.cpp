@@ -110,6 +110,7 @@ void Runner::logPoses(RunResult& r, double t) {
     PoseSample p;
     p.t_s = t;
     if (w) p.truth = w->truth(static_cast<int>(i)).base;
+    if (w && w->spec().ball.present) p.ball_m = w->ballPosition().head<2>();
     p.odometry =
         i < agents_.size() ? options_.starts[i] * agents_[i]->telemetry().odometry : p.truth;
     r.robots[i].poses.push_back(p);

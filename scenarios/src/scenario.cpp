@@ -47,7 +47,7 @@ Eigen::Vector2d readPlacedPoint(Reader& r, const std::string& key, const world::
 }
 
 hal::Pose2 readStart(const YAML::Node& n, const std::string& file, const std::string& path,
-                     const world::FieldSpec& field) {
+                     const world::FieldSpec& field, std::optional<Eigen::Vector2d>* ball) {
   Reader r(n, file, path);
   hal::Pose2 p;
   const auto at = readPlacedPoint(r, "at", field);
@@ -55,6 +55,8 @@ hal::Pose2 readStart(const YAML::Node& n, const std::string& file, const std::st
   p.y_m = at.y();
   p.heading_rad =
       r.inRange("heading_deg", r.optional<double>("heading_deg", 0.0), -360, 360) * kDeg;
+  if (ball && r.has("ball")) *ball = readPlacedPoint(r, "ball", field);
+  if (ball) r.accept("ball");
   r.finish();
   return p;
 }
@@ -381,7 +383,9 @@ Scenario parseRoot(const YAML::Node& root, const std::string& file) {
       r.fail("at most " + std::to_string(kMaxStarts) + " starts", "starts");
     for (const std::string& key : starts.keys()) {
       starts.accept(key);
-      s.starts[key] = readStart(starts.node()[key], file, "starts." + key, s.world.field);
+      std::optional<Eigen::Vector2d> ball;
+      s.starts[key] = readStart(starts.node()[key], file, "starts." + key, s.world.field, &ball);
+      if (ball) s.start_balls[key] = *ball;
     }
     if (s.starts.empty()) r.fail("needs at least one start", "starts");
     s.default_start = r.optional<std::string>("default_start", s.starts.begin()->first);
@@ -406,6 +410,18 @@ Scenario parseRoot(const YAML::Node& root, const std::string& file) {
     s.world.ball.present = false;
   }
   r.accept("ball");
+  if (!s.start_balls.empty() && !s.world.ball.present)
+    r.fail("a start places the ball, but the scenario has none (add 'ball:')", "starts");
+  if (r.has("behaviour")) {
+    const std::string b = r.required<std::string>("behaviour");
+    const auto parsed = parseBehaviour(b);
+    if (!parsed) r.fail("unknown behaviour '" + b + "' (known: navigate, dribble)", "behaviour");
+    if (is_match) r.fail("a match's robots play their roles; 'behaviour' is for tasks", "behaviour");
+    if (*parsed == Behaviour::Dribble && !s.world.ball.present)
+      r.fail("dribbling needs a ball (add 'ball:')", "behaviour");
+    s.behaviour = *parsed;
+  }
+  r.accept("behaviour");
   if (r.has("episode")) {
     Reader e = r.child("episode");
     readParams(e, episodeParamSchema(), s.limits);
@@ -453,6 +469,16 @@ Scenario parseRoot(const YAML::Node& root, const std::string& file) {
 
 }  // namespace
 
+std::optional<Behaviour> parseBehaviour(const std::string& text) {
+  if (text == "navigate") return Behaviour::Navigate;
+  if (text == "dribble") return Behaviour::Dribble;
+  return std::nullopt;
+}
+
+const char* toString(Behaviour b) {
+  return b == Behaviour::Dribble ? "dribble" : "navigate";
+}
+
 std::optional<world::Fidelity> parseFidelity(const std::string& text) {
   if (text == "kinematic") return world::Fidelity::Kinematic;
   if (text == "dynamic") return world::Fidelity::Dynamic;
@@ -478,7 +504,11 @@ const core::ParamSchema<EpisodeLimits>& episodeParamSchema() {
               "a robot's episode ends at its first collision")
         .real("pose_log_rate_hz", &EpisodeLimits::pose_log_rate_hz, "Hz", 0.1, 100.0,
               "pose log rate (the paper's 8 Hz)")
-        .group("stuck", &EpisodeLimits::stuck, stuck);
+        .group("stuck", &EpisodeLimits::stuck, stuck)
+        .real("ball_goal_tolerance_m", &EpisodeLimits::ball_goal_tolerance_m, "m", 0.01, 5.0,
+              "dribbling: reached when the ball rests this close to the goal")
+        .real("ball_rest_m_s", &EpisodeLimits::ball_rest_m_s, "m/s", 0.001, 2.0,
+              "dribbling: the ball rests below this speed");
     return p;
   }();
   return s;

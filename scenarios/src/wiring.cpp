@@ -24,6 +24,17 @@ hal::Pose2 findStart(const Scenario& scenario, const std::string& name) {
   throw ConfigError(scenario.source + ": no start named '" + start + "' (known: " + known + ")");
 }
 
+Behaviour effectiveBehaviour(const Scenario& scenario, const AgentOverrides& o) {
+  const Behaviour b = o.behaviour.value_or(scenario.behaviour);
+  if (b == Behaviour::Dribble && !scenario.world.ball.present)
+    throw ConfigError(scenario.source + ": behaviour 'dribble' needs a ball, and the scenario " +
+                      "has none (add 'ball:' and a 'ball' per start)");
+  if (b == Behaviour::Dribble && scenario.match)
+    throw ConfigError(scenario.source + ": a match's robots play their roles; behaviour " +
+                      "'dribble' is for a task scenario");
+  return b;
+}
+
 agents::AgentConfig makeAgentConfig(const Scenario& scenario, const hal::Pose2& start,
                                     const AgentOverrides& o, std::uint64_t seed,
                                     std::optional<world::Fidelity> tier) {
@@ -45,6 +56,10 @@ agents::AgentConfig makeAgentConfig(const Scenario& scenario, const hal::Pose2& 
                       ": no colour table: set agent.vision.lut, or give --lut, or install turf "
                       "with its data (share/turf/sim_default.lut)");
   c.goal_in_start = start.inverse().apply(scenario.goal_m);
+  if (!scenario.match && effectiveBehaviour(scenario, o) == Behaviour::Dribble) {
+    c.role = agents::Role::Dribbler;
+    c.start_in_field = start;  // the dribbler's field frame is the scenario frame
+  }
   if (tier.value_or(scenario.fidelity) == world::Fidelity::Dynamic) {
     c.balance.enabled = true;
     c.fall.enabled = true;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "turf/agents/balance.hpp"
+#include "turf/agents/dribble.hpp"
 #include "turf/agents/fall_detector.hpp"
 #include "turf/agents/game_state.hpp"
 #include "turf/agents/head_control.hpp"
@@ -45,6 +46,7 @@ struct AgentConfig {
   double robot_radius_m = 0.10;   ///< body radius planners inflate obstacles by, m
   Role role = Role::None;         ///< None: walk to goal_in_start; else play
   RoleParams roles;               ///< parameters of the roles
+  DribbleParams dribble;          ///< parameters of dribbling (Role::Dribbler)
   FieldKnowledge field;           ///< the field as the rules give it (roles only)
   hal::Pose2 start_in_field;      ///< where it was placed, field frame (roles only)
   BalanceParams balance;          ///< IMU feedback on the walk (physical robots; off: no effect)
@@ -73,6 +75,8 @@ struct AgentTelemetry {
   hal::Pose2 odometry;                     ///< believed pose in the start frame
   planning::VelocityCommand command;       ///< last walk command
   std::vector<Eigen::Vector2d> path_odom;  ///< last planned path (odometry frame)
+  /// Dribbling: the ball's last planned path (odometry frame; empty for reactive planners).
+  std::vector<Eigen::Vector2d> ball_path_odom;
   planning::PlanStatus plan_status = planning::PlanStatus::Ok;  ///< last planner status
   long ticks = 0;                                               ///< ticks run
   long frames = 0;                                              ///< camera frames received
@@ -140,6 +144,11 @@ class Agent {
   hal::Pose2 poseInField() const;
   Eigen::Vector2d playGoal(double time_s, HeadTarget& head, bool& hold, double keep_away_m);
   void lookAtBall(double time_s, HeadTarget& head, bool search) const;
+  void lookAt(const Eigen::Vector2d& point_in_field, HeadTarget& head) const;
+  Eigen::Vector2d ballTravel(const perception::GridSnapshotPtr& map, double time_s);
+  Eigen::Vector2d dribbleGoal(double time_s, HeadTarget& head, bool& hold,
+                              const perception::GridSnapshotPtr& map,
+                              std::optional<planning::VelocityCommand>& direct);
   void applyMotionSupervisor(const hal::Sensors& sensors, const WalkOutput& legs, double dt_s,
                              hal::Commands& commands);
 
@@ -149,6 +158,8 @@ class Agent {
   HeadControl head_;
   planning::MotionLimits limits_;
   std::unique_ptr<planning::Planner> planner_;
+  std::unique_ptr<planning::Planner> ball_planner_;  // dribbling: plans the ball's way
+  Eigen::Vector2d ball_travel_in_odom_{1.0, 0.0};    // dribbling: last line of travel
   planning::PathFollower follower_;
   std::unique_ptr<VisionPipeline> vision_;
   std::unique_ptr<MotionSupervisor> motion_;  // balance, falls, get-up; null when both are off

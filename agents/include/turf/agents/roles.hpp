@@ -22,10 +22,11 @@
 
 namespace turf::agents {
 
-/// What an agent plays. None: the navigation task (walk to the configured goal).
-enum class Role { None, Striker, Defender, Goalkeeper };
+/// What an agent plays. None: the navigation task (walk to the configured goal). Dribbler: the
+/// dribbling task (bring the ball to the configured goal, dribble.hpp).
+enum class Role { None, Striker, Defender, Goalkeeper, Dribbler };
 
-/// Printable name ("none", "striker", "defender", "goalkeeper").
+/// Printable name ("none", "striker", "defender", "goalkeeper", "dribbler").
 const char* toString(Role r);
 
 /// What an agent knows of the field (from the rules of the game, not from sensing).

@@ -47,6 +47,9 @@ struct EpisodeResult {
   double path_length_m = 0.0;            ///< true path length of the torso on the ground
   double min_clearance_m = 0.0;          ///< smallest clearance to any obstacle post
   int contacts = 0;                      ///< collisions begun (robot with post/robot/goalpost)
+  std::string behaviour = "navigate";    ///< the task run ("navigate", "dribble")
+  int ball_post_contacts = 0;            ///< dribbling: ball-post contacts (apart from contacts)
+  std::optional<double> ball_to_goal_m;  ///< dribbling: the ball's final distance to the goal
   std::vector<world::ContactEvent> contact_log;  ///< the robot's contact events
   std::vector<PoseSample> poses;                 ///< pose log at the scenario's rate
   std::vector<hal::CameraFrame> frames;          ///< kept frames (frame_interval_s > 0)

@@ -14,8 +14,9 @@ namespace turf::scenarios {
 /// Saves a YUYV camera frame as an RGB PNG.
 void writeCameraPng(const hal::CameraFrame& frame, const std::filesystem::path& file);
 
-/// The pose log as CSV text (`t_s,x_m,y_m,heading_rad,odom_x_m,odom_y_m,odom_heading_rad`).
-std::string poseLogCsv(const std::vector<PoseSample>& poses);
+/// The pose log as CSV text (`t_s,x_m,y_m,heading_rad,odom_x_m,odom_y_m,odom_heading_rad`, and
+/// `ball_x_m,ball_y_m` with `with_ball`, as for dribbling episodes).
+std::string poseLogCsv(const std::vector<PoseSample>& poses, bool with_ball = false);
 
 /// result.json text: outcome and metrics only, so that it is the same for the same scenario and
 /// seed, byte for byte (wall-clock figures are printed, not stored).

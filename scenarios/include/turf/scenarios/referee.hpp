@@ -44,6 +44,9 @@ bool isCollision(world::ContactKind k);
 /// but never "reaches" or gets "stuck".
 struct RobotTask {
   std::optional<Eigen::Vector2d> goal_m;  ///< goal in the scenario frame
+  /// Dribbling: the ball, not the robot, must reach the goal (within the limits'
+  /// ball_goal_tolerance_m, at rest); progress (stuck) is judged on the ball too.
+  bool ball_to_goal = false;
 };
 
 /// The judgement and metrics of one robot.
@@ -55,6 +58,10 @@ struct RobotRecord {
   double min_clearance_m = 0.0;                  ///< smallest footprint clearance to obstacle posts
   int contacts = 0;                              ///< collisions begun (isCollision kinds)
   std::vector<world::ContactEvent> contact_log;  ///< every contact event involving the robot
+  /// Dribbling: ball-post contacts begun while the robot's episode ran (posts and goalposts;
+  /// counted apart from the robot's own collisions, as the SPL 2021 obstacle challenge does).
+  int ball_post_contacts = 0;
+  double ball_to_goal_m = 0.0;  ///< dribbling: the ball's distance to the goal at the end
 };
 
 /// The referee of navigation episodes. Not thread-safe; one per run.

@@ -87,6 +87,7 @@ struct PoseSample {
   double t_s = 0.0;     ///< time
   hal::Pose2 truth;     ///< ground truth of the torso in the scenario frame (zero without one)
   hal::Pose2 odometry;  ///< the agent's belief mapped into the scenario frame via its start
+  std::optional<Eigen::Vector2d> ball_m;  ///< the ball's true position (worlds with a ball)
 };
 
 /// What the runner kept of one robot (agents first, then movers).

@@ -36,6 +36,17 @@ struct StuckLimits {
   double window_s = 5.0;    ///< ...within this window
 };
 
+/// What the robot of a (non-match) scenario is asked to do (`behaviour:`).
+enum class Behaviour {
+  Navigate,  ///< walk to the goal (the paper's task)
+  Dribble,   ///< bring the ball to the goal (issue 10): reached when the ball rests there
+};
+
+/// "navigate" or "dribble" as a behaviour; empty for any other text.
+std::optional<Behaviour> parseBehaviour(const std::string& text);
+/// The scenario word of a behaviour ("navigate", "dribble").
+const char* toString(Behaviour b);
+
 /// How an episode is judged.
 struct EpisodeLimits {
   double duration_s = 60.0;        ///< timeout
@@ -43,6 +54,9 @@ struct EpisodeLimits {
   bool stop_on_collision = true;   ///< a robot's episode ends at its first collision
   double pose_log_rate_hz = 8.0;   ///< pose log rate (the paper's 8 Hz)
   StuckLimits stuck;               ///< stuck judging
+  /// Dribbling: reached when the ball rests (below ball_rest_m_s) this close to the goal.
+  double ball_goal_tolerance_m = 0.3;
+  double ball_rest_m_s = 0.05;  ///< see ball_goal_tolerance_m
 };
 
 /// The declared parameters of `episode:` (and of the --duration flag).
@@ -56,6 +70,9 @@ struct Scenario {
   world::WorldSpec world;                    ///< layout; robots are placed per episode
   std::map<std::string, hal::Pose2> starts;  ///< named start poses
   std::string default_start;                 ///< start used when none is given
+  /// Where the ball lies for a start that names one (`starts.NAME.ball`), scenario frame.
+  std::map<std::string, Eigen::Vector2d> start_balls;
+  Behaviour behaviour = Behaviour::Navigate;  ///< the robot's task (`behaviour:`)
   Eigen::Vector2d goal_m{3.0, 0.0};          ///< goal in the scenario frame
   agents::AgentConfig agent;                 ///< agent settings (goal and table filled per run)
   EpisodeLimits limits;                      ///< judging

@@ -28,7 +28,13 @@ struct AgentOverrides {
   std::string default_lut_path;
   /// Forces vision on or off.
   std::optional<bool> vision_enabled;
+  /// Replaces the scenario's behaviour (an experiment arm's `behaviour`, `--behaviour`).
+  std::optional<Behaviour> behaviour;
 };
+
+/// The behaviour an agent of `scenario` runs with `overrides`. Throws ConfigError when it is
+/// dribbling and the scenario has no ball.
+Behaviour effectiveBehaviour(const Scenario& scenario, const AgentOverrides& overrides);
 
 /// The named start of `scenario` ("" = its default). Throws ConfigError naming the scenario
 /// file and the known starts.
