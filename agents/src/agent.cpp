@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "turf/agents/balance.hpp"
 #include "turf/agents/fall_detector.hpp"
@@ -14,6 +16,10 @@
 #include "turf/planning/ompl_planners.hpp"
 
 namespace turf::agents {
+namespace {
+/// Dribbling: a blocked approach point nearer than this is stepped onto without the planner.
+constexpr double kDribbleStepOnto_m = 0.5;
+}  // namespace
 
 planning::MotionLimits motionLimits(const AgentConfig& config) {
   const WalkParams& w = config.walk;
@@ -226,6 +232,11 @@ Eigen::Vector2d Agent::dribbleGoal(double time_s, HeadTarget& head, bool& hold,
   const DribbleDecision d = decideDribble(config_.dribble, me, ball.in_field, travel, target,
                                           limits_, telemetry_.play_phase == "dribble");
   telemetry_.play_phase = d.phase;
+  if (std::getenv("TURF_DEBUG_DRIBBLE") && telemetry_.ticks % 25 == 0) {
+    std::fprintf(stderr, "t=%.2f me=(%.2f,%.2f,%.2f) ball=(%.2f,%.2f) age=%.2f travel=(%.2f,%.2f) phase=%s path=%zu cmd=(%.2f,%.2f,%.2f) obst=%d\n",
+                 time_s, me.x_m, me.y_m, me.heading_rad, ball.in_field.x(), ball.in_field.y(), ball.age_s,
+                 travel.x(), travel.y(), d.phase.c_str(), telemetry_.ball_path_odom.size(), d.command.vx_m_s, d.command.vy_m_s, d.command.omega_rad_s, telemetry_.obstacles);
+  }
   lookAt(d.look_at_in_field, head);
   if (d.direct) {
     direct = d.command;
@@ -352,6 +363,15 @@ hal::Status Agent::tick() {
                          : plan.command
                              ? *plan.command
                              : follower_.follow(telemetry_.odometry, plan.path_odom, limits_);
+    if (config_.role == Role::Dribbler && plan.status != planning::PlanStatus::Ok &&
+        plan.status != planning::PlanStatus::GoalReached &&
+        (goal - telemetry_.odometry.position()).norm() < kDribbleStepOnto_m) {
+      // a point beside the ball near a post lies in the inflation: step onto it directly
+      const Eigen::Vector2d travel = hal::Pose2{0.0, 0.0, config_.start_in_field.heading_rad}
+                                         .apply(ball_travel_in_odom_);
+      telemetry_.command = stepOnto(poseInField(), config_.start_in_field.apply(goal),
+                                    std::atan2(travel.y(), travel.x()), limits_);
+    }
   }
   const auto turnTo = [&](double heading_rad) {
     telemetry_.command = {};

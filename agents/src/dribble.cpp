@@ -17,7 +17,8 @@ double clampAbs(double v, double limit) {
   return std::clamp(v, -limit, limit);
 }
 
-/// Walks straight onto `point` (body-frame holonomic step) while turning to `heading_rad`.
+}  // namespace
+
 planning::VelocityCommand stepOnto(const hal::Pose2& me, const Eigen::Vector2d& point,
                                    double heading_rad, const planning::MotionLimits& limits) {
   const Eigen::Vector2d b = me.inverse().apply(point);
@@ -29,8 +30,6 @@ planning::VelocityCommand stepOnto(const hal::Pose2& me, const Eigen::Vector2d& 
                            limits.max_turn_rad_s);
   return c;
 }
-
-}  // namespace
 
 Eigen::Vector2d travelDirection(const std::vector<Eigen::Vector2d>& path,
                                 const Eigen::Vector2d& ball, const Eigen::Vector2d& target,

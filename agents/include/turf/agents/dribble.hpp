@@ -73,6 +73,12 @@ DribbleDecision decideDribble(const DribbleParams& params, const hal::Pose2& me,
                               const Eigen::Vector2d& target, const planning::MotionLimits& limits,
                               bool was_dribbling);
 
+/// A direct step onto `point` (field frame) while turning to `heading_rad`, within `limits`:
+/// half the remaining error per step. For short moves where a planner cannot help (the point
+/// lies inside an obstacle's inflation).
+planning::VelocityCommand stepOnto(const hal::Pose2& me, const Eigen::Vector2d& point,
+                                   double heading_rad, const planning::MotionLimits& limits);
+
 /// The direction the ball should travel next along `path` (ball first), looking `lookahead_m`
 /// along it; the straight line to `target` when the path is shorter than a point. Unit vector.
 Eigen::Vector2d travelDirection(const std::vector<Eigen::Vector2d>& path,
