@@ -36,6 +36,7 @@ set(TURF_TEST_SOURCES
   planning/potential_field_test.cpp
   planning/stuck_detector_test.cpp
   scenarios/episode_test.cpp
+  scenarios/dribble_episode_test.cpp
   scenarios/experiment_run_test.cpp
   scenarios/experiment_test.cpp
   scenarios/fidelity_test.cpp

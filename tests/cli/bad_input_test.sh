@@ -59,6 +59,8 @@ head -c 1000 /dev/zero > "$work/short.lut"
 printf '%sagent:\n  vision: {lut: short.lut}\n' "$minimal" > "$work/bad_lut.yaml"
 printf '%sepisode:\n  duration_s: 1e9\n' "$minimal" > "$work/long.yaml"
 printf '%sfidelity: dynamic\ndynamics: {mass_scale: -2}\n' "$minimal" > "$work/neg_mass.yaml"
+printf '%sbehaviour: dribble\n' "$minimal" > "$work/dribble_no_ball.yaml"
+printf 'name: t\ngoal: [3, 0]\nstarts:\n  a: {at: [0, 0], ball: [0.3, 0, 1]}\nball: {at: [0.3, 0]}\n' > "$work/start_ball.yaml"
 touch "$work/a_file"
 
 expect_refusal "duplicate key"            "dup_key.yaml:7:" "duplicate key 'agent.planner'" -- run "$work/dup_key.yaml"
@@ -89,6 +91,10 @@ expect_refusal "--duration nan"           "--duration" "finite" -- run --duratio
 expect_refusal "--duration 1e9"           "--duration" "[0.1, 3600] s" -- run --duration 1e9
 expect_refusal "duration 1e9 in YAML"     "long.yaml:6:" "episode.duration_s" "[0.1, 3600] s" -- run "$work/long.yaml"
 expect_refusal "--fidelity unknown"       "--fidelity" "unknown tier 'wobbly'" -- run --fidelity wobbly
+expect_refusal "--behaviour unknown"      "--behaviour" "unknown behaviour 'juggle'" -- run --behaviour juggle
+expect_refusal "--behaviour without ball" "needs a ball" -- run --behaviour dribble
+expect_refusal "dribble without a ball"   "dribble_no_ball.yaml:5:" "dribbling needs a ball" -- run "$work/dribble_no_ball.yaml"
+expect_refusal "start ball of 3 numbers"  "start_ball.yaml:4:" "starts.a.ball" -- run "$work/start_ball.yaml"
 expect_refusal "negative mass (dynamic)"  "neg_mass.yaml:6:" "dynamics.mass_scale" -- run "$work/neg_mass.yaml"
 expect_refusal "--frames-every alone"     "--frames-every" "--frames" -- run --frames-every 2
 expect_refusal "unknown start"            "no start named 'nowhere'" "center" -- run --start nowhere
