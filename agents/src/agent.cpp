@@ -188,8 +188,8 @@ Eigen::Vector2d Agent::ballTravel(const perception::GridSnapshotPtr& map, double
   // the chosen planner, run from the ball toward the goal over the agent's own grid
   const Eigen::Vector2d ball = config_.start_in_field.inverse().apply(telemetry_.ball.in_field);
   planning::PlanRequest request;
-  request.robot_in_odom = hal::Pose2{ball.x(), ball.y(),
-                                     std::atan2(ball_travel_in_odom_.y(), ball_travel_in_odom_.x())};
+  request.robot_in_odom = hal::Pose2{
+      ball.x(), ball.y(), std::atan2(ball_travel_in_odom_.y(), ball_travel_in_odom_.x())};
   request.goal_in_odom = config_.goal_in_start;
   request.time_s = time_s;
   request.map = map;
@@ -202,8 +202,8 @@ Eigen::Vector2d Agent::ballTravel(const perception::GridSnapshotPtr& map, double
     ball_travel_in_odom_ = travelDirection({}, ball, config_.goal_in_start, 0.0);
   } else if (plan.status == planning::PlanStatus::Ok) {
     if (plan.path_odom.size() >= 2) {
-      ball_travel_in_odom_ = travelDirection(plan.path_odom, ball, config_.goal_in_start,
-                                             config_.dribble.lookahead_m);
+      ball_travel_in_odom_ =
+          travelDirection(plan.path_odom, ball, config_.goal_in_start, config_.dribble.lookahead_m);
     } else if (plan.command) {
       // a reactive planner: where its command would carry the ball in half a second
       const planning::VelocityCommand& c = *plan.command;
@@ -233,9 +233,13 @@ Eigen::Vector2d Agent::dribbleGoal(double time_s, HeadTarget& head, bool& hold,
                                           limits_, telemetry_.play_phase == "dribble");
   telemetry_.play_phase = d.phase;
   if (std::getenv("TURF_DEBUG_DRIBBLE") && telemetry_.ticks % 25 == 0) {
-    std::fprintf(stderr, "t=%.2f me=(%.2f,%.2f,%.2f) ball=(%.2f,%.2f) age=%.2f travel=(%.2f,%.2f) phase=%s path=%zu cmd=(%.2f,%.2f,%.2f) obst=%d\n",
-                 time_s, me.x_m, me.y_m, me.heading_rad, ball.in_field.x(), ball.in_field.y(), ball.age_s,
-                 travel.x(), travel.y(), d.phase.c_str(), telemetry_.ball_path_odom.size(), d.command.vx_m_s, d.command.vy_m_s, d.command.omega_rad_s, telemetry_.obstacles);
+    std::fprintf(stderr,
+                 "t=%.2f me=(%.2f,%.2f,%.2f) ball=(%.2f,%.2f) age=%.2f travel=(%.2f,%.2f) phase=%s "
+                 "path=%zu cmd=(%.2f,%.2f,%.2f) obst=%d\n",
+                 time_s, me.x_m, me.y_m, me.heading_rad, ball.in_field.x(), ball.in_field.y(),
+                 ball.age_s, travel.x(), travel.y(), d.phase.c_str(),
+                 telemetry_.ball_path_odom.size(), d.command.vx_m_s, d.command.vy_m_s,
+                 d.command.omega_rad_s, telemetry_.obstacles);
   }
   lookAt(d.look_at_in_field, head);
   if (d.direct) {
@@ -367,8 +371,8 @@ hal::Status Agent::tick() {
         plan.status != planning::PlanStatus::GoalReached &&
         (goal - telemetry_.odometry.position()).norm() < kDribbleStepOnto_m) {
       // a point beside the ball near a post lies in the inflation: step onto it directly
-      const Eigen::Vector2d travel = hal::Pose2{0.0, 0.0, config_.start_in_field.heading_rad}
-                                         .apply(ball_travel_in_odom_);
+      const Eigen::Vector2d travel =
+          hal::Pose2{0.0, 0.0, config_.start_in_field.heading_rad}.apply(ball_travel_in_odom_);
       telemetry_.command = stepOnto(poseInField(), config_.start_in_field.apply(goal),
                                     std::atan2(travel.y(), travel.x()), limits_);
     }

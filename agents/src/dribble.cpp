@@ -89,8 +89,8 @@ DribbleDecision decideDribble(const DribbleParams& p, const hal::Pose2& me,
     const Eigen::Vector2d back_to_line = -p.lateral_gain * across * n;  // field frame, m/s
     const double c = std::cos(me.heading_rad), sn = std::sin(me.heading_rad);
     d.command.vx_m_s += c * back_to_line.x() + sn * back_to_line.y();
-    d.command.vx_m_s = std::clamp(d.command.vx_m_s, -limits.max_backward_m_s,
-                                  limits.max_forward_m_s);
+    d.command.vx_m_s =
+        std::clamp(d.command.vx_m_s, -limits.max_backward_m_s, limits.max_forward_m_s);
     d.command.vy_m_s =
         clampAbs(-sn * back_to_line.x() + c * back_to_line.y(), limits.max_lateral_m_s);
     d.command.omega_rad_s = clampAbs(limits.heading_gain * heading_error, limits.max_turn_rad_s);

@@ -120,8 +120,8 @@ void writePathPlot(const Scenario& s, const EpisodeResult& r, const std::filesys
   const cv::Point goal = f.toPx(s.goal_m.x(), s.goal_m.y());
   cv::drawMarker(img, goal, goal_colour, cv::MARKER_CROSS, 18, 2);
   if (!dribble)  // dribbling: the ball's tolerance counts (drawn below)
-    cv::circle(img, goal, static_cast<int>(s.limits.goal_tolerance_m * f.px_per_m), goal_colour,
-               1, cv::LINE_AA);
+    cv::circle(img, goal, static_cast<int>(s.limits.goal_tolerance_m * f.px_per_m), goal_colour, 1,
+               cv::LINE_AA);
 
   // Planned paths of the path planners (green, thin; start frame): each new path as it changed.
   const cv::Scalar planned_colour(90, 200, 90);
@@ -135,8 +135,8 @@ void writePathPlot(const Scenario& s, const EpisodeResult& r, const std::filesys
   const cv::Scalar ball_colour(0, 120, 250);
   if (dribble) {
     for (const auto& p : r.poses)
-      if (p.ball_m) cv::circle(img, f.toPx(p.ball_m->x(), p.ball_m->y()), 4, ball_colour, 1,
-                               cv::LINE_AA);
+      if (p.ball_m)
+        cv::circle(img, f.toPx(p.ball_m->x(), p.ball_m->y()), 4, ball_colour, 1, cv::LINE_AA);
     const int radius = static_cast<int>(s.limits.ball_goal_tolerance_m * f.px_per_m);
     std::vector<cv::Point> ring;
     for (int k = 0; k <= 64; ++k)

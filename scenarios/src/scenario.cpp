@@ -416,7 +416,8 @@ Scenario parseRoot(const YAML::Node& root, const std::string& file) {
     const std::string b = r.required<std::string>("behaviour");
     const auto parsed = parseBehaviour(b);
     if (!parsed) r.fail("unknown behaviour '" + b + "' (known: navigate, dribble)", "behaviour");
-    if (is_match) r.fail("a match's robots play their roles; 'behaviour' is for tasks", "behaviour");
+    if (is_match)
+      r.fail("a match's robots play their roles; 'behaviour' is for tasks", "behaviour");
     if (*parsed == Behaviour::Dribble && !s.world.ball.present)
       r.fail("dribbling needs a ball (add 'ball:')", "behaviour");
     s.behaviour = *parsed;

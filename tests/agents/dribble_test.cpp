@@ -85,8 +85,8 @@ TEST(Dribble, TheBallGettingAwayEndsDribbling) {
 }
 
 TEST(Dribble, AtTheTargetItStandsStill) {
-  const DribbleDecision d = decideDribble(DribbleParams{}, {2.7, 0.0, 0.0}, {2.95, 0.02},
-                                          kAlongX, kTarget, planning::MotionLimits{}, true);
+  const DribbleDecision d = decideDribble(DribbleParams{}, {2.7, 0.0, 0.0}, {2.95, 0.02}, kAlongX,
+                                          kTarget, planning::MotionLimits{}, true);
   EXPECT_EQ(d.phase, "done");
   EXPECT_TRUE(d.direct);
   EXPECT_EQ(d.command.vx_m_s, 0.0);

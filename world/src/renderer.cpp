@@ -90,6 +90,22 @@ void Renderer::draw(const std::vector<Vertex>& v, int first, int count, RenderMo
 void Renderer::render(const DrawScene& scene, const hal::Pose3& camera_in_world,
                       const hal::CameraIntrinsics& k, RenderMode mode,
                       std::vector<std::uint8_t>& rgb) {
+  const std::uint8_t* rgba = renderRgba(scene, camera_in_world, k, mode);
+  // flip to top row first, dropping alpha
+  rgb.resize(static_cast<std::size_t>(width_) * height_ * 3);
+  for (int row = 0; row < height_; ++row) {
+    const std::uint8_t* src = rgba + static_cast<std::size_t>(height_ - 1 - row) * width_ * 4;
+    std::uint8_t* dst = rgb.data() + static_cast<std::size_t>(row) * width_ * 3;
+    for (int col = 0; col < width_; ++col) {
+      dst[3 * col + 0] = src[4 * col + 0];
+      dst[3 * col + 1] = src[4 * col + 1];
+      dst[3 * col + 2] = src[4 * col + 2];
+    }
+  }
+}
+
+const std::uint8_t* Renderer::renderRgba(const DrawScene& scene, const hal::Pose3& camera_in_world,
+                                         const hal::CameraIntrinsics& k, RenderMode mode) {
   makeCurrent();
   glViewport(0, 0, width_, height_);
   glDisable(GL_LIGHTING);
@@ -128,20 +144,10 @@ void Renderer::render(const DrawScene& scene, const hal::Pose3& camera_in_world,
       draw(*scene.dynamic, first, count, mode);
   }
 
-  // Read back (bottom row first) and flip to top row first, dropping alpha.
+  // Read back, bottom row first
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, readback_.data());
-  rgb.resize(static_cast<std::size_t>(width_) * height_ * 3);
-  for (int row = 0; row < height_; ++row) {
-    const std::uint8_t* src =
-        readback_.data() + static_cast<std::size_t>(height_ - 1 - row) * width_ * 4;
-    std::uint8_t* dst = rgb.data() + static_cast<std::size_t>(row) * width_ * 3;
-    for (int col = 0; col < width_; ++col) {
-      dst[3 * col + 0] = src[4 * col + 0];
-      dst[3 * col + 1] = src[4 * col + 1];
-      dst[3 * col + 2] = src[4 * col + 2];
-    }
-  }
+  return readback_.data();
 }
 
 }  // namespace turf::world::detail

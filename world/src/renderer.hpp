@@ -47,6 +47,10 @@ class Renderer {
   /// Renders one camera into `rgb` (width * height * 3 bytes, top row first).
   void render(const DrawScene& scene, const hal::Pose3& camera_in_world,
               const hal::CameraIntrinsics& k, RenderMode mode, std::vector<std::uint8_t>& rgb);
+  /// Renders one camera and returns its RGBA pixels (width * height * 4 bytes, bottom row
+  /// first, as GL reads them), valid until the next call; no conversion.
+  const std::uint8_t* renderRgba(const DrawScene& scene, const hal::Pose3& camera_in_world,
+                                 const hal::CameraIntrinsics& k, RenderMode mode);
 
  private:
   void makeCurrent();

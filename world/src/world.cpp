@@ -208,8 +208,8 @@ struct World::Impl {
     }
   }
 
-  /// Renders robot i's camera (its own head skipped) into rgb_scratch.
-  void renderInto(int i, detail::RenderMode mode) {
+  /// Robot i's camera view: everything but its own head.
+  detail::DrawScene sceneFor(int i) {
     updateDynamicMesh();
     detail::DrawScene scene;
     scene.ground = &ground_mesh;
@@ -218,7 +218,12 @@ struct World::Impl {
     const RobotRange& own = ranges[i];
     scene.dynamic_ranges = {{0, own.head_first},
                             {own.end, static_cast<int>(dynamic_mesh.size()) - own.end}};
-    renderer->render(scene, bodies[i]->cameraInWorld(), spec.model.camera.intrinsics, mode,
+    return scene;
+  }
+
+  /// Renders robot i's camera (its own head skipped) into rgb_scratch.
+  void renderInto(int i, detail::RenderMode mode) {
+    renderer->render(sceneFor(i), bodies[i]->cameraInWorld(), spec.model.camera.intrinsics, mode,
                      rgb_scratch);
   }
 
@@ -230,11 +235,12 @@ struct World::Impl {
     const hal::CameraSpec& cam = spec.model.camera;
     for (int i = 0; i < static_cast<int>(robots.size()); ++i) {
       if (!robots[i]->active()) continue;
-      renderInto(i, detail::RenderMode::Shaded);
+      const std::uint8_t* rgba = renderer->renderRgba(sceneFor(i), bodies[i]->cameraInWorld(),
+                                                      cam.intrinsics, detail::RenderMode::Shaded);
       hal::CameraFrame frame;
       frame.width = cam.width;
       frame.height = cam.height;
-      frame.yuyv = yuyv_packer.pack(rgb_scratch, cam.width, cam.height);
+      frame.yuyv = yuyv_packer.packRgbaBottomUp(rgba, cam.width, cam.height);
       frame.intrinsics = cam.intrinsics;
       frame.stamp_s = time();
       robots[i]->deliverFrame(std::move(frame));

@@ -19,9 +19,14 @@ class YuyvPacker {
  public:
   /// Packs an RGB image (3 bytes per pixel, width even) into YUYV (2 bytes per pixel).
   std::vector<std::uint8_t> pack(std::span<const std::uint8_t> rgb, int width, int height);
+  /// Packs an RGBA image stored bottom row first (as GL reads it back; width even) into YUYV,
+  /// top row first: the same bytes as pack() of the flipped RGB image.
+  std::vector<std::uint8_t> packRgbaBottomUp(const std::uint8_t* rgba, int width, int height);
 
  private:
   hal::Yuv yuv(std::uint8_t r, std::uint8_t g, std::uint8_t b);
+  std::vector<std::uint8_t> packRows(const std::uint8_t* first_row, std::ptrdiff_t row_step,
+                                     int pixel_bytes, int width, int height);
 
   struct Entry {
     std::uint32_t key = 0;  ///< (rgb << 1) | 1; 0 = empty

@@ -73,9 +73,9 @@ struct Scenario {
   /// Where the ball lies for a start that names one (`starts.NAME.ball`), scenario frame.
   std::map<std::string, Eigen::Vector2d> start_balls;
   Behaviour behaviour = Behaviour::Navigate;  ///< the robot's task (`behaviour:`)
-  Eigen::Vector2d goal_m{3.0, 0.0};          ///< goal in the scenario frame
-  agents::AgentConfig agent;                 ///< agent settings (goal and table filled per run)
-  EpisodeLimits limits;                      ///< judging
+  Eigen::Vector2d goal_m{3.0, 0.0};           ///< goal in the scenario frame
+  agents::AgentConfig agent;                  ///< agent settings (goal and table filled per run)
+  EpisodeLimits limits;                       ///< judging
   /// Fidelity tier of the scenario's agents (`fidelity:`; a match robot may set its own).
   world::Fidelity fidelity = world::Fidelity::Kinematic;
   std::vector<MoverSpec> movers;   ///< scripted movers (after the agents in the world)
