@@ -2,21 +2,16 @@
 // 2 unusable input (a bad flag, scenario, colour table: core::ConfigError or CLI11's parse
 // errors), with a message naming the file, line and key or the flag; 1 a runtime fault;
 // 128 + signal when SIGINT/SIGTERM stopped a run after it saved what it had. Never a crash.
-#include <malloc.h>
-
 #include <cstdio>
 #include <exception>
 #include <new>
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "turf/core/allocator.hpp"
 
 int main(int argc, char** argv) {
-  // Camera frames (150-300 kB each, several per tick) and llvmpipe's per-frame buffers are
-  // allocated and freed all the time: keep them in the heap, and the heap's top mapped, so
-  // that they do not come back from the kernel as fresh zero pages (page faults) every frame.
-  mallopt(M_MMAP_THRESHOLD, 64 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  turf::core::keepFrameBuffersMapped();  // frames without page faults (core/allocator.hpp)
   CLI::App app{
       "turf: a humanoid obstacle-avoidance sandbox (Bullet world, OSMesa cameras, "
       "the seed paper's perception and planners, a Dynamixel HAL)"};

@@ -1,0 +1,14 @@
+// turf_bench's main: the process settings of the turf program (core/allocator.hpp), then Google
+// Benchmark's usual flags and run.
+#include <benchmark/benchmark.h>
+
+#include "turf/core/allocator.hpp"
+
+int main(int argc, char** argv) {
+  turf::core::keepFrameBuffersMapped();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
