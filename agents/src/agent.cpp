@@ -266,8 +266,10 @@ hal::Status Agent::tick() {
     if (vision_) request.map = std::make_shared<const perception::GridSnapshot>(vision_->grid());
     const auto p0 = std::chrono::steady_clock::now();
     const planning::PlanResult plan = planner_->plan(request);
-    telemetry_.plan_wall_s +=
+    const double plan_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+    telemetry_.plan_wall_s += plan_s;
+    if (plan.replanned || plan.planning_time_s > 0.0) telemetry_.replan_wall_s.push_back(plan_s);
     telemetry_.plan_status = plan.status;
     telemetry_.goal_reached = plan.status == planning::PlanStatus::GoalReached;
     telemetry_.path_odom = plan.path_odom;

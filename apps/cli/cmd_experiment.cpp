@@ -165,7 +165,7 @@ void writeSlurm(const ExperimentArgs& a, const apps::ExperimentPlan& plan, const
       << "#SBATCH --mem=1G\n"
       << "#SBATCH --output=" << dir << "/merge_%j.out\n"
       << "set -euo pipefail\n"
-      << "exec " << common << " --merge\n";
+      << "exec " << shellQuote(self) << " experiment merge " << shellQuote(absolute(out)) << "\n";
   core::writeFileAtomically(dir + "/array.sbatch", arr.str());
   core::writeFileAtomically(dir + "/merge.sbatch", mer.str());
   std::fprintf(stderr,
@@ -190,7 +190,80 @@ void writeSlurm(const ExperimentArgs& a, const apps::ExperimentPlan& plan, const
                merge_id.c_str());
 }
 
-void run(const ExperimentArgs& a) {
+/// The file in DIR from which `turf experiment merge DIR` rebuilds the experiment.
+constexpr const char* kArgsFile = "experiment.args";
+
+/// DIR/experiment.args: the arguments that decide the plan (the file as an absolute path), one
+/// `key=value` a line, and the plan's fingerprint.
+std::string argsText(const ExperimentArgs& a, const apps::ExperimentPlan& plan) {
+  std::ostringstream os;
+  os << "# turf experiment arguments; `turf experiment merge DIR` rebuilds the experiment from\n"
+        "# them and refuses when the result's fingerprint is not the one below\n";
+  os << "fingerprint=" << apps::planFingerprint(plan) << "\n";
+  os << "file=" << (a.file.empty() ? "" : absolute(a.file)) << "\n";
+  for (const std::string& p : a.planners) os << "planner=" << p << "\n";
+  for (const std::string& p : a.params) os << "planner-param=" << p << "\n";
+  for (const std::string& st : a.starts) os << "start=" << st << "\n";
+  if (!a.seeds.empty()) os << "seeds=" << a.seeds << "\n";
+  if (!a.duration.empty()) os << "duration=" << a.duration << "\n";
+  if (!a.fidelity.empty()) os << "fidelity=" << a.fidelity << "\n";
+  return os.str();
+}
+
+/// Reads DIR/experiment.args into `a` (ConfigError naming file:line when malformed); returns the
+/// recorded fingerprint.
+std::string readArgs(const std::filesystem::path& file, ExperimentArgs& a) {
+  std::ifstream in(file);
+  if (!in)
+    throw core::ConfigError(file.string() +
+                            ": missing (the shards were run by an older turf?); merge with "
+                            "`turf experiment FILE --out DIR --merge` instead");
+  std::string line, fingerprint;
+  int no = 0;
+  while (std::getline(in, line)) {
+    ++no;
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t eq = line.find('=');
+    const std::string key = line.substr(0, eq),
+                      value = eq == std::string::npos ? "" : line.substr(eq + 1);
+    if (eq == std::string::npos) {
+      throw core::ConfigError(file.string() + ":" + std::to_string(no) + ": expected key=value");
+    } else if (key == "fingerprint") {
+      fingerprint = value;
+    } else if (key == "file") {
+      a.file = value;
+    } else if (key == "planner") {
+      a.planners.push_back(value);
+    } else if (key == "planner-param") {
+      a.params.push_back(value);
+    } else if (key == "start") {
+      a.starts.push_back(value);
+    } else if (key == "seeds") {
+      a.seeds = value;
+    } else if (key == "duration") {
+      a.duration = value;
+    } else if (key == "fidelity") {
+      a.fidelity = value;
+    } else {
+      throw core::ConfigError(file.string() + ":" + std::to_string(no) + ": unknown key '" + key +
+                              "'");
+    }
+  }
+  if (fingerprint.empty()) throw core::ConfigError(file.string() + ": no fingerprint= line");
+  return fingerprint;
+}
+
+/// Records the arguments in OUT for `merge DIR`, unless OUT holds another experiment's results
+/// (then the run refuses OUT itself and the record stays that experiment's).
+void recordArgs(const ExperimentArgs& a, const apps::ExperimentPlan& plan, const std::string& out) {
+  std::ifstream fp_in(std::filesystem::path(out) / "experiment.fingerprint");
+  std::string fp;
+  if (fp_in && std::getline(fp_in, fp) && fp != apps::planFingerprint(plan)) return;
+  core::writeFileAtomically(std::filesystem::path(out) / kArgsFile, argsText(a, plan));
+}
+
+/// The plan the arguments describe (an experiment file, or the scenario shortcut), checked.
+apps::ExperimentPlan buildPlan(const ExperimentArgs& a) {
   const bool from_file = !a.file.empty() && apps::isExperimentFile(a.file);
   apps::ExperimentPlan plan;
   if (from_file) {
@@ -210,6 +283,61 @@ void run(const ExperimentArgs& a) {
     plan.fidelity = a.fidelity;
   }
   apps::checkPlan(plan);
+  return plan;
+}
+
+/// Joins OUT's shards into OUT/episodes.csv and writes the reports (`--merge`, `merge DIR`).
+void mergeInto(const apps::ExperimentPlan& plan, const std::string& out) {
+  const apps::RunReport report = apps::mergeShards(plan, out);
+  apps::writeReports(plan, report, out);
+  const std::string md = apps::summaryMarkdown(plan, report);
+  std::printf("%s", md.substr(md.find("## Per arm")).c_str());
+  std::fprintf(stderr, "turf: merged %zu/%zu episodes into %s/episodes.csv and the reports\n",
+               report.rows.size(), report.total, out.c_str());
+  if (!report.complete())
+    throw std::runtime_error(std::to_string(report.total - report.rows.size()) +
+                             " episodes are missing; rerun the failed shards, then merge again");
+}
+
+/// True when `dir` has a shard_K_of_N directory.
+bool hasShards(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    int k = 0, n = 0;
+    char tail = 0;
+    if (e.is_directory(ec) &&
+        std::sscanf(e.path().filename().c_str(), "shard_%d_of_%d%c", &k, &n, &tail) == 2)
+      return true;
+  }
+  return false;
+}
+
+/// `turf experiment merge DIR`: the experiment is rebuilt from DIR/experiment.args.
+void mergeDirectory(const std::string& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw core::ConfigError("merge: '" + dir + "' is not a directory");
+  if (!hasShards(dir))
+    throw core::ConfigError("merge: " + dir +
+                            " has no shard_K_of_N directories (run the shards first: turf "
+                            "experiment FILE --out " +
+                            dir + " --shards N --shard K, or --slurm)");
+  ExperimentArgs a;
+  const std::filesystem::path args_file = std::filesystem::path(dir) / kArgsFile;
+  const std::string recorded = readArgs(args_file, a);
+  const apps::ExperimentPlan plan = buildPlan(a);
+  const std::string now = apps::planFingerprint(plan);
+  if (now != recorded)
+    throw core::ConfigError(args_file.string() + ": the experiment it names now has fingerprint " +
+                            now + ", but the shards ran " + recorded + " (" +
+                            (a.file.empty() ? std::string("the embedded scenario") : a.file) +
+                            " or its scenarios changed since); restore them, or merge with "
+                            "`turf experiment FILE --out DIR --merge`");
+  mergeInto(plan, dir);
+}
+
+void run(const ExperimentArgs& a) {
+  const apps::ExperimentPlan plan = buildPlan(a);
   const std::string out = a.out.empty() ? "out/" + plan.name : a.out;
   core::requireWritableDirectory(out, "--out");
   if ((a.shards > 0) != (a.shard >= 0) && !a.slurm)
@@ -217,20 +345,13 @@ void run(const ExperimentArgs& a) {
   if (a.shard >= 0 && a.shard >= a.shards)
     throw core::ConfigError("--shard: " + std::to_string(a.shard) + " is not below --shards " +
                             std::to_string(a.shards));
+  recordArgs(a, plan, out);
   if (a.slurm) {
     writeSlurm(a, plan, out);
     return;
   }
   if (a.merge) {
-    const apps::RunReport report = apps::mergeShards(plan, out);
-    apps::writeReports(plan, report, out);
-    const std::string md = apps::summaryMarkdown(plan, report);
-    std::printf("%s", md.substr(md.find("## Per arm")).c_str());
-    std::fprintf(stderr, "turf: merged %zu/%zu episodes into %s/episodes.csv and the reports\n",
-                 report.rows.size(), report.total, out.c_str());
-    if (!report.complete())
-      throw std::runtime_error(std::to_string(report.total - report.rows.size()) +
-                               " episodes are missing; rerun the failed shards, then merge again");
+    mergeInto(plan, out);
     return;
   }
 
@@ -284,8 +405,10 @@ void addExperimentCommand(CLI::App& app) {
       "Planner A/B over paired seeds: an experiment file (arms x scenarios x starts x seeds) or "
       "a scenario with --planners. Episodes run in --jobs worker processes; each finished one "
       "is appended to DIR/episodes.csv; Ctrl-C stops cleanly and the same command resumes. "
-      "Writes summary.md/json (Wilson 95% intervals, McNemar paired tests), paths_*.png, "
-      "ompl_benchmark.log.\nExamples: turf experiment scenarios/ab_slalom.yaml --out out/ab\n"
+      "Writes summary.md/json (Wilson 95% intervals, bootstrap 95% intervals of medians, "
+      "McNemar and Wilcoxon paired tests), paths_*.png, boxplots.png, ompl_benchmark.log.\n"
+      "Examples: turf experiment scenarios/ab_slalom.yaml --out out/ab\n"
+      "  turf experiment merge out/ab   (after --shards N --shard K runs into out/ab)\n"
       "  turf experiment scenarios/slalom.yaml --planners go_to_goal,potential_field --seeds "
       "1-10 --out out/ab2");
   cmd->add_option("file", args->file,
@@ -312,12 +435,26 @@ void addExperimentCommand(CLI::App& app) {
   cmd->add_option("--shard", args->shard, "This task's shard, 0..N-1 (see --shards)")
       ->check(CLI::Range(0, 99999));
   cmd->add_flag("--merge", args->merge,
-                "Join OUT/shard_*_of_N into OUT/episodes.csv and write the reports");
+                "Join OUT/shard_*_of_N into OUT/episodes.csv and write the reports (the same as "
+                "`turf experiment merge OUT`, with the experiment given again)");
   cmd->add_flag("--slurm", args->slurm,
                 "Write OUT/slurm/array.sbatch (one array task per shard, --shards N, default 4, "
                 "--jobs CPUs per task) and OUT/slurm/merge.sbatch instead of running");
   cmd->add_flag("--submit", args->submit, "With --slurm: submit the array and the merge (afterok)");
-  cmd->callback([args] { run(*args); });
+  auto merge_dir = std::make_shared<std::string>();
+  CLI::App* merge = cmd->add_subcommand(
+      "merge",
+      "Join DIR/shard_*_of_N (from --shards/--shard or --slurm) into DIR/episodes.csv and write "
+      "every report, as a single run would; the experiment is rebuilt from DIR/experiment.args "
+      "and refused if its file changed since.\nExample: turf experiment merge out/ab");
+  merge->add_option("dir", *merge_dir, "Results directory (the --out of the shards)")->required();
+  cmd->callback([args, merge, merge_dir] {
+    if (merge->parsed()) {
+      mergeDirectory(*merge_dir);
+    } else {
+      run(*args);
+    }
+  });
 }
 
 }  // namespace turf::cli

@@ -43,7 +43,7 @@ double median(std::vector<double> v) {
 
 GroupSummary summarise(const std::vector<const EpisodeRow*>& rows) {
   GroupSummary g;
-  std::vector<double> times, clear, lengths;
+  std::vector<double> times, clear, mean_clear, lengths, stuck, replan_median;
   double score = 0.0;
   for (const std::string& o : outcomeNames()) g.outcomes[o] = 0;
   for (const EpisodeRow* r : rows) {
@@ -52,14 +52,22 @@ GroupSummary summarise(const std::vector<const EpisodeRow*>& rows) {
     if (r->outcome == "reached") ++g.reached;
     if (r->time_to_goal_s) times.push_back(*r->time_to_goal_s);
     clear.push_back(r->min_clearance_m);
+    if (r->mean_clearance_m) mean_clear.push_back(*r->mean_clearance_m);
     lengths.push_back(r->path_length_m);
+    stuck.push_back(r->time_stuck_s);
     score += r->barn_score;
+    if (r->replan_wall_median_ms) replan_median.push_back(*r->replan_wall_median_ms);
+    if (r->replan_wall_max_ms && !(*r->replan_wall_max_ms <= g.replan_wall_max_ms))
+      g.replan_wall_max_ms = *r->replan_wall_max_ms;  // NaN start: the first one is taken
   }
   std::tie(g.reach_low, g.reach_high) = wilsonInterval(g.reached, g.episodes);
-  g.median_time_to_goal_s = median(times);
-  g.median_min_clearance_m = median(clear);
-  g.median_path_length_m = median(lengths);
+  g.time_to_goal_s = bootstrapMedian(times, kBootstrapSeed);
+  g.min_clearance_m = bootstrapMedian(clear, kBootstrapSeed);
+  g.mean_clearance_m = bootstrapMedian(mean_clear, kBootstrapSeed);
+  g.path_length_m = bootstrapMedian(lengths, kBootstrapSeed);
+  g.time_stuck_s = bootstrapMedian(stuck, kBootstrapSeed);
   g.mean_barn_score = g.episodes ? score / g.episodes : 0.0;
+  g.replan_wall_median_ms = median(replan_median);
   return g;
 }
 
@@ -70,6 +78,23 @@ std::string num(double v, const char* f = "%.3f") {
   std::string t = b;  // a value that rounds to zero has no minus sign
   if (t[0] == '-' && t.find_first_not_of("-0.") == std::string::npos) t.erase(0, 1);
   return t;
+}
+
+/// "median (low-high)", or "-" when there are no values.
+std::string withInterval(const MedianInterval& m, const char* f) {
+  if (m.n == 0) return "-";
+  return num(m.median, f) + " (" + num(m.low, f) + " to " + num(m.high, f) + ")";
+}
+
+nlohmann::json orNull(double v) {
+  return std::isnan(v) ? nlohmann::json() : nlohmann::json(v);
+}
+
+/// {"n", "median", "bootstrap95": [low, high]} (nulls when n = 0).
+nlohmann::json intervalJson(const MedianInterval& m) {
+  return {{"n", m.n},
+          {"median", orNull(m.median)},
+          {"bootstrap95", nlohmann::json::array({orNull(m.low), orNull(m.high)})}};
 }
 
 nlohmann::json groupJson(const GroupSummary& g) {
@@ -83,11 +108,19 @@ nlohmann::json groupJson(const GroupSummary& g) {
   j["outcomes"] = g.outcomes;
   j["reach_rate"] = g.episodes ? double(g.reached) / g.episodes : 0.0;
   j["reach_rate_wilson95"] = {g.reach_low, g.reach_high};
-  const auto orNull = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
-  j["median_time_to_goal_s"] = orNull(g.median_time_to_goal_s);
-  j["median_min_clearance_m"] = orNull(g.median_min_clearance_m);
-  j["median_path_length_m"] = orNull(g.median_path_length_m);
+  j["median_time_to_goal_s"] = orNull(g.time_to_goal_s.median);
+  j["median_min_clearance_m"] = orNull(g.min_clearance_m.median);
+  j["median_mean_clearance_m"] = orNull(g.mean_clearance_m.median);
+  j["median_path_length_m"] = orNull(g.path_length_m.median);
+  j["median_time_stuck_s"] = orNull(g.time_stuck_s.median);
+  j["time_to_goal_s"] = intervalJson(g.time_to_goal_s);
+  j["min_clearance_m"] = intervalJson(g.min_clearance_m);
+  j["mean_clearance_m"] = intervalJson(g.mean_clearance_m);
+  j["path_length_m"] = intervalJson(g.path_length_m);
+  j["time_stuck_s"] = intervalJson(g.time_stuck_s);
   j["mean_barn_score"] = g.mean_barn_score;
+  j["replan_wall_median_ms"] = orNull(g.replan_wall_median_ms);
+  j["replan_wall_max_ms"] = orNull(g.replan_wall_max_ms);
   return j;
 }
 
@@ -99,8 +132,11 @@ std::string groupRow(const GroupSummary& g, bool cell) {
   for (const std::string& o : outcomeNames()) os << g.outcomes.at(o) << " | ";
   os << num(g.episodes ? double(g.reached) / g.episodes : 0.0, "%.2f") << " ("
      << num(g.reach_low, "%.2f") << "-" << num(g.reach_high, "%.2f") << ") | "
-     << num(g.median_time_to_goal_s, "%.2f") << " | " << num(g.median_min_clearance_m) << " | "
-     << num(g.median_path_length_m, "%.2f") << " | " << num(g.mean_barn_score) << " |\n";
+     << withInterval(g.time_to_goal_s, "%.2f") << " | " << withInterval(g.min_clearance_m, "%.3f")
+     << " | " << withInterval(g.mean_clearance_m, "%.3f") << " | "
+     << withInterval(g.path_length_m, "%.2f") << " | " << withInterval(g.time_stuck_s, "%.2f")
+     << " | " << num(g.mean_barn_score) << " | " << num(g.replan_wall_median_ms, "%.3g") << " / "
+     << num(g.replan_wall_max_ms, "%.3g") << " |\n";
   return os.str();
 }
 
@@ -108,8 +144,10 @@ std::string groupHeader(bool cell) {
   std::string h = "| arm | planner | ";
   if (cell) h += "scenario | start | ";
   h += "n | reached | collision | stuck | fell | timeout | physics error | reach rate (Wilson 95%) "
-       "| median time to goal s | median min clearance m | median path m | mean BARN score |\n|";
-  const int cols = (cell ? 4 : 2) + 1 + 6 + 5;
+       "| median time to goal s (95% CI) | median min clearance m (95% CI) | median mean "
+       "clearance m (95% CI) | median path m (95% CI) | median time stuck s (95% CI) | mean BARN "
+       "score | replan ms, median / max (wall clock) |\n|";
+  const int cols = (cell ? 4 : 2) + 1 + 6 + 8;
   for (int i = 0; i < cols; ++i) h += "---|";
   return h + "\n";
 }
@@ -301,21 +339,25 @@ void drawBoxPanel(cv::Mat& img, int x0, int width, const std::string& title,
   }
 }
 
-/// boxplots.png: time to goal (reached episodes) and minimum clearance (all episodes) per arm.
+/// boxplots.png: time to goal (reached episodes), minimum and mean clearance (all episodes)
+/// per arm.
 void writeBoxPlots(const ExperimentPlan& plan, const std::vector<EpisodeRow>& rows,
                    const fs::path& file) {
-  std::vector<std::vector<double>> times(plan.arms.size()), clear(plan.arms.size());
+  const std::size_t arms = plan.arms.size();
+  std::vector<std::vector<double>> times(arms), clear(arms), mean_clear(arms);
   for (const EpisodeRow& r : rows) {
-    for (std::size_t a = 0; a < plan.arms.size(); ++a) {
+    for (std::size_t a = 0; a < arms; ++a) {
       if (plan.arms[a].name != r.arm) continue;
       if (r.time_to_goal_s) times[a].push_back(*r.time_to_goal_s);
       clear[a].push_back(r.min_clearance_m);
+      if (r.mean_clearance_m) mean_clear[a].push_back(*r.mean_clearance_m);
     }
   }
-  const int panel = 140 + 110 * static_cast<int>(plan.arms.size());
-  cv::Mat img(460, 2 * panel, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int panel = 140 + 110 * static_cast<int>(arms);
+  cv::Mat img(460, 3 * panel, CV_8UC3, cv::Scalar(255, 255, 255));
   drawBoxPanel(img, 0, panel, "time to goal s (reached episodes)", times, plan);
   drawBoxPanel(img, panel, panel, "minimum clearance m (all episodes)", clear, plan);
+  drawBoxPanel(img, 2 * panel, panel, "mean clearance m (time-averaged)", mean_clear, plan);
   writePng(img, file);
 }
 
@@ -335,6 +377,44 @@ std::string nowText() {
 }
 
 }  // namespace
+
+MedianInterval bootstrapMedian(const std::vector<double>& values, std::uint64_t seed, int resamples,
+                               double level) {
+  if (resamples < 1) throw std::invalid_argument("bootstrapMedian: resamples must be >= 1");
+  if (!(level > 0.0 && level < 1.0))
+    throw std::invalid_argument("bootstrapMedian: level must be in (0, 1)");
+  if (values.size() > 0xFFFFFFFFu) throw std::invalid_argument("bootstrapMedian: too many values");
+  MedianInterval m;
+  m.n = static_cast<int>(values.size());
+  if (values.empty()) return m;
+  m.median = median(values);
+  const std::size_t n = values.size();
+  std::uint64_t state = seed;
+  const auto next = [&state] {  // SplitMix64 (Steele, Lea & Flood 2014)
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  std::vector<double> sample(n), medians(static_cast<std::size_t>(resamples));
+  for (double& med : medians) {
+    for (double& v : sample) {
+      // multiply-shift maps the top 32 random bits onto [0, n) (Lemire 2019; bias < n / 2^32)
+      const auto k =
+          static_cast<std::size_t>(((next() >> 32) * static_cast<std::uint64_t>(n)) >> 32);
+      v = values[k];
+    }
+    // the median of the resample, in place (the middle order statistics, as median() does)
+    const auto mid = sample.begin() + static_cast<std::ptrdiff_t>(n / 2);
+    std::nth_element(sample.begin(), mid, sample.end());
+    med = *mid;
+    if (n % 2 == 0) med = 0.5 * (med + *std::max_element(sample.begin(), mid));
+  }
+  std::sort(medians.begin(), medians.end());
+  m.low = quantile(medians, 0.5 * (1.0 - level));
+  m.high = quantile(medians, 0.5 * (1.0 + level));
+  return m;
+}
 
 double mcnemarExactP(int b, int c) {
   const int n = b + c;
@@ -491,6 +571,15 @@ std::string summaryMarkdown(const ExperimentPlan& plan, const RunReport& report)
      << plan.arms.size() << " arms x " << report.total / std::max<std::size_t>(1, plan.arms.size())
      << " episodes each (" << plan.scenarios.size() << " scenarios x their starts x "
      << plan.seeds.size() << " seeds, the same for every arm).\n\n";
+  os << "Medians with percentile-bootstrap 95% intervals (" << kBootstrapResamples
+     << " resamples, seed " << kBootstrapSeed << "). Time stuck: seconds in "
+     << num(scenarios::StuckTimeParams{}.window_s, "%g")
+     << " s windows in which the true torso stayed within "
+     << num(scenarios::StuckTimeParams{}.radius_m, "%g")
+     << " m. "
+        "Replan times are wall-clock measurements (median over episodes of each episode's "
+        "median / largest of any episode), so they differ between runs; every other figure is "
+        "reproducible.\n\n";
   os << "## Per arm (all scenarios and starts)\n\n" << groupHeader(false);
   for (const GroupSummary& g : summariseArms(plan, report.rows)) os << groupRow(g, false);
   os << "\n## Per arm, scenario and start\n\n" << groupHeader(true);
@@ -521,6 +610,11 @@ std::string summaryJson(const ExperimentPlan& plan, const RunReport& report) {
   j["episodes_total"] = report.total;
   j["episodes_finished"] = report.rows.size();
   j["complete"] = report.complete();
+  j["bootstrap"] = {{"method", "percentile"},
+                    {"statistic", "median"},
+                    {"level", 0.95},
+                    {"resamples", kBootstrapResamples},
+                    {"seed", kBootstrapSeed}};
   nlohmann::json arms = nlohmann::json::array();
   for (const GroupSummary& g : summariseArms(plan, report.rows)) arms.push_back(groupJson(g));
   j["arms"] = arms;
@@ -594,18 +688,23 @@ std::string omplBenchmarkLog(const ExperimentPlan& plan, const std::vector<Episo
     os << (1 + a.planner_params.size()) << " common properties\n";
     os << "planner = " << a.planner << "\n";
     for (const core::ParamText& p : a.planner_params) os << p.key << " = " << p.value << "\n";
-    os << "12 properties for each run\n"
+    os << "17 properties for each run\n"
           "barn score REAL\n"
           "camera frames INTEGER\n"
           "contacts INTEGER\n"
           "episode seed INTEGER\n"
+          "mean clearance REAL\n"
           "min clearance REAL\n"
           "outcome ENUM\n"
+          "replan time max REAL\n"
+          "replan time median REAL\n"
+          "replans INTEGER\n"
           "scenario STRING\n"
           "solution length REAL\n"
           "solved BOOLEAN\n"
           "start STRING\n"
           "time REAL\n"
+          "time stuck REAL\n"
           "time to goal REAL\n";
     std::size_t n = 0;
     for (const EpisodeRow& r : rows) n += r.arm == a.name;
@@ -613,12 +712,16 @@ std::string omplBenchmarkLog(const ExperimentPlan& plan, const std::vector<Episo
     for (const EpisodeRow& r : rows) {
       if (r.arm != a.name) continue;
       const auto it = std::find(outcomeNames().begin(), outcomeNames().end(), r.outcome);
+      const auto opt = [](const std::optional<double>& v, const char* f) {
+        return v ? num(*v, f) : std::string();
+      };
       os << num(r.barn_score, "%.4f") << "; " << r.camera_frames << "; " << r.contacts << "; "
-         << r.seed << "; " << num(r.min_clearance_m, "%.4f") << "; "
-         << (it - outcomeNames().begin()) << "; " << r.scenario << "; "
-         << num(r.path_length_m, "%.4f") << "; " << (r.outcome == "reached" ? 1 : 0) << "; "
-         << r.start << "; " << num(r.sim_time_s, "%.3f") << "; "
-         << (r.time_to_goal_s ? num(*r.time_to_goal_s, "%.3f") : "") << "; \n";
+         << r.seed << "; " << opt(r.mean_clearance_m, "%.4f") << "; "
+         << num(r.min_clearance_m, "%.4f") << "; " << (it - outcomeNames().begin()) << "; "
+         << opt(r.replan_wall_max_ms, "%.4f") << "; " << opt(r.replan_wall_median_ms, "%.4f")
+         << "; " << r.replans << "; " << r.scenario << "; " << num(r.path_length_m, "%.4f") << "; "
+         << (r.outcome == "reached" ? 1 : 0) << "; " << r.start << "; " << num(r.sim_time_s, "%.3f")
+         << "; " << num(r.time_stuck_s, "%.3f") << "; " << opt(r.time_to_goal_s, "%.3f") << "; \n";
     }
     os << ".\n";
   }

@@ -142,8 +142,11 @@ std::vector<EpisodeRow> readExisting(const fs::path& file) {
     ++line_no;
     if (line_no == 1) {
       if (line != episodesCsvHeader())
-        throw ConfigError(file.string() + ":1: not an episodes.csv of this turf version (header '" +
-                          line + "')");
+        throw ConfigError(file.string() +
+                          ":1: not an episodes.csv of this turf version (its columns: '" + line +
+                          "'; this version writes '" + episodesCsvHeader() +
+                          "'); refusing to mix rows of two formats: use another --out, or "
+                          "remove the directory to run the experiment again");
       continue;
     }
     if (line.empty()) continue;
@@ -201,7 +204,8 @@ double barnScore(bool reached, double time_to_goal_s, double straight_distance_m
 const std::string& episodesCsvHeader() {
   static const std::string h =
       "arm,planner,scenario,start,seed,outcome,time_to_goal_s,path_length_m,min_clearance_m,"
-      "contacts,sim_time_s,camera_frames,barn_score";
+      "mean_clearance_m,contacts,time_stuck_s,sim_time_s,camera_frames,barn_score,replans,"
+      "replan_wall_median_ms,replan_wall_max_ms";
   return h;
 }
 
@@ -225,20 +229,47 @@ EpisodeRow makeEpisodeRow(const ExperimentPlan& plan, const PlannedEpisode& e,
   const double straight = (s.goal_m - start.position()).norm();
   row.barn_score =
       barnScore(r.outcome == scenarios::Outcome::Reached, r.time_to_goal_s.value_or(0.0), straight);
+  if (std::isfinite(r.mean_clearance_m)) row.mean_clearance_m = r.mean_clearance_m;
+  row.time_stuck_s = r.time_stuck_s;
+  row.replans = static_cast<int>(r.replan_wall_s.size());
+  if (!r.replan_wall_s.empty()) {
+    std::vector<double> ms = r.replan_wall_s;
+    for (double& v : ms) v *= 1000.0;
+    std::sort(ms.begin(), ms.end());
+    const std::size_t n = ms.size();
+    row.replan_wall_median_ms = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+    row.replan_wall_max_ms = ms.back();
+  }
+  const auto opt = [](const char* f, const std::optional<double>& v) {
+    return v ? fmt(f, *v) : std::string();
+  };
   std::ostringstream os;
   os << row.arm << ',' << row.planner << ',' << row.scenario << ',' << row.start << ',' << row.seed
-     << ',' << row.outcome << ',' << (row.time_to_goal_s ? fmt("%.3f", *row.time_to_goal_s) : "")
-     << ',' << fmt("%.4f", row.path_length_m) << ',' << fmt("%.4f", row.min_clearance_m) << ','
-     << row.contacts << ',' << fmt("%.3f", row.sim_time_s) << ',' << row.camera_frames << ','
-     << fmt("%.4f", row.barn_score);
+     << ',' << row.outcome << ',' << opt("%.3f", row.time_to_goal_s) << ','
+     << fmt("%.4f", row.path_length_m) << ',' << fmt("%.4f", row.min_clearance_m) << ','
+     << opt("%.4f", row.mean_clearance_m) << ',' << row.contacts << ','
+     << fmt("%.3f", row.time_stuck_s) << ',' << fmt("%.3f", row.sim_time_s) << ','
+     << row.camera_frames << ',' << fmt("%.4f", row.barn_score) << ',' << row.replans << ','
+     << opt("%.4f", row.replan_wall_median_ms) << ',' << opt("%.4f", row.replan_wall_max_ms);
   row.line = os.str();
   return row;
 }
 
+std::string reproducibleColumns(const std::string& line) {
+  std::size_t pos = 0;
+  for (std::size_t c = 0; c < kEpisodeCsvReproducibleColumns; ++c) {
+    pos = line.find(',', pos);
+    if (pos == std::string::npos) return line;
+    ++pos;
+  }
+  return line.substr(0, pos - 1);
+}
+
 EpisodeRow parseEpisodeRow(const std::string& line, const std::string& origin) {
   const std::vector<std::string> c = splitCsv(line);
-  if (c.size() != 13)
-    throw ConfigError(origin + ": expected 13 columns, found " + std::to_string(c.size()));
+  if (c.size() != kEpisodeCsvColumns)
+    throw ConfigError(origin + ": expected " + std::to_string(kEpisodeCsvColumns) +
+                      " columns, found " + std::to_string(c.size()));
   EpisodeRow r;
   r.arm = c[0];
   r.planner = c[1];
@@ -255,10 +286,15 @@ EpisodeRow parseEpisodeRow(const std::string& line, const std::string& origin) {
   if (!c[6].empty()) r.time_to_goal_s = num(c[6], "time_to_goal_s");
   r.path_length_m = num(c[7], "path_length_m");
   r.min_clearance_m = num(c[8], "min_clearance_m");
-  r.contacts = static_cast<int>(num(c[9], "contacts"));
-  r.sim_time_s = num(c[10], "sim_time_s");
-  r.camera_frames = static_cast<long>(num(c[11], "camera_frames"));
-  r.barn_score = num(c[12], "barn_score");
+  if (!c[9].empty()) r.mean_clearance_m = num(c[9], "mean_clearance_m");
+  r.contacts = static_cast<int>(num(c[10], "contacts"));
+  r.time_stuck_s = num(c[11], "time_stuck_s");
+  r.sim_time_s = num(c[12], "sim_time_s");
+  r.camera_frames = static_cast<long>(num(c[13], "camera_frames"));
+  r.barn_score = num(c[14], "barn_score");
+  r.replans = static_cast<int>(num(c[15], "replans"));
+  if (!c[16].empty()) r.replan_wall_median_ms = num(c[16], "replan_wall_median_ms");
+  if (!c[17].empty()) r.replan_wall_max_ms = num(c[17], "replan_wall_max_ms");
   r.line = line;
   return r;
 }
@@ -314,7 +350,8 @@ RunReport mergeShards(const ExperimentPlan& plan, const fs::path& dir) {
         throw ConfigError(sd.string() + ": episode (" + r.arm + ", " + r.scenario + ", " + r.start +
                           ", " + std::to_string(r.seed) + ") is not part of this experiment");
       if (done[it->second]) {
-        if (done[it->second]->line == r.line) continue;
+        // the same episode run twice (a requeued task): only the wall-clock columns may differ
+        if (reproducibleColumns(done[it->second]->line) == reproducibleColumns(r.line)) continue;
         throw ConfigError(sd.string() + ": episode (" + r.arm + ", " + r.scenario + ", " + r.start +
                           ", " + std::to_string(r.seed) +
                           ") has a different result elsewhere (shards are not deterministic?)");

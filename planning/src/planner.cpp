@@ -56,6 +56,7 @@ PlanResult GoToGoalPlanner::plan(const PlanRequest& request) {
     return result;
   }
   result.command = steerToward(goal_in_body, limits_);
+  result.replanned = true;  // a reactive planner decides afresh on every call
   result.path_odom = {request.robot_in_odom.position(), request.goal_in_odom};
   return result;
 }

@@ -65,6 +65,7 @@ PlanResult PotentialFieldPlanner::plan(const PlanRequest& request) {
       evaluateField(goal_in_body, request.map ? &request.map->grid() : nullptr, params_);
   const double bearing = std::atan2(goal_in_body.y(), goal_in_body.x());
   result.command = fieldCommand(field, bearing, params_, limits_);
+  result.replanned = true;  // a reactive planner decides afresh on every call
   // one-step look-ahead of the commanded direction, for display
   const Eigen::Vector2d step_in_body = field.total();
   result.path_odom = {request.robot_in_odom.position(), request.robot_in_odom.apply(step_in_body)};

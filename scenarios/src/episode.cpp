@@ -1,7 +1,9 @@
 // runEpisode: the runner with one robot, its referee and the scenario's limits.
 #include "turf/scenarios/episode.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace turf::scenarios {
@@ -75,7 +77,34 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   r.stopped = run.stopped;
   r.wall_time_s = run.wall_time_s;
   r.render_time_s = run.advance_wall_s;
+  r.mean_clearance_m = record.mean_clearance_m;
+  r.time_stuck_s = timeStuck(r.poses);
+  r.replan_wall_s = robot.telemetry.replan_wall_s;
   return r;
+}
+
+double timeStuck(const std::vector<PoseSample>& poses, const StuckTimeParams& params) {
+  constexpr double kEps_s = 1e-9;
+  double total_s = 0.0;
+  double covered_until_s = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const double t0 = poses[i].t_s;
+    const Eigen::Vector2d p0 = poses[i].truth.position();
+    std::size_t j = i;
+    bool still = true;
+    while (j + 1 < poses.size() && poses[j + 1].t_s <= t0 + params.window_s + kEps_s) {
+      ++j;
+      if ((poses[j].truth.position() - p0).norm() > params.radius_m) {
+        still = false;
+        break;
+      }
+    }
+    const double end_s = poses[j].t_s;
+    if (!still || end_s < t0 + params.window_s - kEps_s) continue;  // moved, or incomplete
+    total_s += end_s - std::max(t0, covered_until_s);
+    covered_until_s = end_s;
+  }
+  return total_s;
 }
 
 std::string resultLine(const EpisodeResult& r) {

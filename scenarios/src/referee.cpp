@@ -71,6 +71,25 @@ void Referee::begin(world::World& world) {
   last_truth_.clear();
   for (std::size_t i = 0; i < tasks_.size(); ++i)
     last_truth_.push_back(world.truth(static_cast<int>(i)).base);
+  last_time_s_.assign(tasks_.size(), world.time());
+  clearance_sum_m_s_.assign(tasks_.size(), 0.0);
+  clearance_time_s_.assign(tasks_.size(), 0.0);
+}
+
+void Referee::updateMeanClearance(std::size_t i, double t, double clearance_m) {
+  if (last_time_s_.size() != tasks_.size()) {  // observed without begin(): start the clock now
+    last_time_s_.assign(tasks_.size(), t);
+    clearance_sum_m_s_.assign(tasks_.size(), 0.0);
+    clearance_time_s_.assign(tasks_.size(), 0.0);
+  }
+  const double dt = t - last_time_s_[i];
+  last_time_s_[i] = t;
+  if (dt > 0.0) {
+    clearance_sum_m_s_[i] += clearance_m * dt;
+    clearance_time_s_[i] += dt;
+  }
+  records_[i].mean_clearance_m =
+      clearance_time_s_[i] > 0.0 ? clearance_sum_m_s_[i] / clearance_time_s_[i] : clearance_m;
 }
 
 void Referee::decide(int i, Outcome o, double t) {
@@ -108,7 +127,9 @@ void Referee::observe(const world::World& world) {
     r.path_length_m +=
         (truth.base.position() - last_truth_[static_cast<std::size_t>(i)].position()).norm();
     last_truth_[static_cast<std::size_t>(i)] = truth.base;
-    r.min_clearance_m = std::min(r.min_clearance_m, world.clearanceToPosts(i));
+    const double clearance_m = world.clearanceToPosts(i);
+    r.min_clearance_m = std::min(r.min_clearance_m, clearance_m);
+    updateMeanClearance(static_cast<std::size_t>(i), t, clearance_m);
     const auto& goal = tasks_[static_cast<std::size_t>(i)].goal_m;
     const double distance = goal ? (truth.base.position() - *goal).norm() : 0.0;
     if (truth.physics_error) {

@@ -2,8 +2,10 @@
 # `turf experiment --slurm --submit` on a real engine (issue 11 item 6): starts a one-node Slurm
 # cluster on this machine (munged, slurmctld, slurmd as root, every file in one scratch
 # directory, localhost only; recipe in shared/reference/experiments-at-scale.md section 1),
-# submits a small experiment as a 3-task job array plus its merge job, and checks that the
-# merged episodes.csv equals a local run's byte for byte. Stops the daemons it started by PID.
+# submits a small experiment as a 3-task job array plus its merge job (`turf experiment merge
+# DIR`), and checks that the merged episodes.csv equals a local run's byte for byte in every
+# reproducible column (all but the two wall-clock replan-time columns at the end). Stops the
+# daemons it started by PID.
 #   tests/cli/slurm_test.sh TURF_BINARY SOURCE_DIR        (root; packages slurm-wlm, munge)
 set -uo pipefail
 turf="$1"
@@ -95,7 +97,9 @@ for _ in $(seq 1 1200); do [[ -z "$(squeue -h 2>/dev/null)" ]] && break; sleep 0
 took=$(( $(date +%s) - start ))
 fails=0
 if [[ -n "$(squeue -h 2>/dev/null)" ]]; then echo "FAIL jobs still queued after 300 s: $(squeue)"; fails=1; fi
-if cmp -s "$T/cluster/episodes.csv" "$T/local/episodes.csv" && [[ -s "$T/cluster/summary.md" ]]; then
+# compared on the reproducible columns (all but the last two, wall-clock replan times)
+if cmp -s <(cut -d, -f1-16 "$T/cluster/episodes.csv") <(cut -d, -f1-16 "$T/local/episodes.csv") &&
+   [[ -s "$T/cluster/summary.md" ]] && grep -q "experiment merge" "$T/cluster/slurm/merge.sbatch"; then
   echo "ok   3-task array + afterok merge in ${took} s: merged episodes.csv equals the local run's"
 else
   echo "FAIL merged episodes.csv differs or is missing"

@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "../support/test_data.hpp"
@@ -219,6 +221,95 @@ TEST(ExperimentReport, BarnScoreIsClipped) {
   EXPECT_DOUBLE_EQ(barnScore(false, 5.0, 3.0), 0.0);
 }
 
+TEST(ExperimentReport, BootstrapIntervalOfTheMedian) {
+  std::vector<double> v;
+  for (int i = 1; i <= 41; ++i) v.push_back(static_cast<double>((i * 17) % 41));  // 0..40 shuffled
+  const MedianInterval m = bootstrapMedian(v, 7);
+  EXPECT_EQ(m.n, 41);
+  EXPECT_DOUBLE_EQ(m.median, 20.0);
+  EXPECT_LT(m.low, m.median);  // a spread sample gives an interval around its median
+  EXPECT_GT(m.high, m.median);
+  EXPECT_GT(m.low, 10.0);  // and not the whole range
+  EXPECT_LT(m.high, 30.0);
+  // deterministic for a seed; another seed resamples differently
+  const MedianInterval again = bootstrapMedian(v, 7);
+  EXPECT_EQ(again.low, m.low);
+  EXPECT_EQ(again.high, m.high);
+  // 2000 resamples make the interval nearly independent of the seed...
+  const MedianInterval other = bootstrapMedian(v, 8);
+  EXPECT_NEAR(other.low, m.low, 2.0);
+  EXPECT_NEAR(other.high, m.high, 2.0);
+  // ...but the seed is used: with 20 resamples of 40 distinct values two seeds differ
+  std::vector<double> w;
+  for (int i = 0; i < 40; ++i) w.push_back(std::sqrt(1.0 + i));
+  const MedianInterval w7 = bootstrapMedian(w, 7, 20), w8 = bootstrapMedian(w, 8, 20);
+  EXPECT_FALSE(w7.low == w8.low && w7.high == w8.high);
+  // a narrower level gives a narrower interval
+  const MedianInterval half = bootstrapMedian(v, 7, 2000, 0.5);
+  EXPECT_GE(half.low, m.low);
+  EXPECT_LE(half.high, m.high);
+  EXPECT_LT(half.high - half.low, m.high - m.low);
+  // the interval shrinks with n (about 1/sqrt(n)): the same uniform quantiles, 25 vs 400
+  const auto uniform = [](int n) {
+    std::vector<double> u;
+    for (int i = 0; i < n; ++i) u.push_back((i + 0.5) / n);
+    return u;
+  };
+  const MedianInterval small = bootstrapMedian(uniform(25), kBootstrapSeed);
+  const MedianInterval large = bootstrapMedian(uniform(400), kBootstrapSeed);
+  EXPECT_LT(large.high - large.low, 0.5 * (small.high - small.low));
+  EXPECT_LT(large.low, 0.5);
+  EXPECT_GT(large.high, 0.5);
+  // degenerate samples
+  const MedianInterval one = bootstrapMedian({3.5}, 1);
+  EXPECT_DOUBLE_EQ(one.low, 3.5);
+  EXPECT_DOUBLE_EQ(one.high, 3.5);
+  EXPECT_TRUE(std::isnan(bootstrapMedian({}, 1).median));
+  EXPECT_EQ(bootstrapMedian({}, 1).n, 0);
+  EXPECT_THROW(bootstrapMedian(v, 1, 0), std::invalid_argument);
+  EXPECT_THROW(bootstrapMedian(v, 1, 10, 1.0), std::invalid_argument);
+}
+
+TEST(ExperimentRun, EpisodeRowHasTheNewMetricsAndRoundTrips) {
+  const ExperimentPlan plan = parse(kSmall);
+  const PlannedEpisode e = planEpisodes(plan).at(4);  // arm pf, left, seed 2
+  scenarios::EpisodeResult r;
+  r.outcome = scenarios::Outcome::Stuck;
+  r.path_length_m = 1.25;
+  r.min_clearance_m = 0.05;
+  r.mean_clearance_m = 0.31234;
+  r.time_stuck_s = 5.125;
+  r.sim_time_s = 14.0;
+  r.replan_wall_s = {0.003, 0.001, 0.0025, 0.002};  // median 2.25 ms, max 3 ms
+  const EpisodeRow row = makeEpisodeRow(plan, e, r);
+  EXPECT_EQ(row.line,
+            "pf,potential_field,slalom,left,2,stuck,,1.2500,0.0500,0.3123,0,5.125,14.000,0,0.0000,"
+            "4,2.2500,3.0000");
+  EXPECT_EQ(
+      reproducibleColumns(row.line),
+      "pf,potential_field,slalom,left,2,stuck,,1.2500,0.0500,0.3123,0,5.125,14.000,0,0.0000,4");
+  const EpisodeRow back = parseEpisodeRow(row.line, "test");
+  EXPECT_EQ(back.line, row.line);
+  ASSERT_TRUE(back.mean_clearance_m.has_value());
+  EXPECT_DOUBLE_EQ(*back.mean_clearance_m, 0.3123);
+  EXPECT_DOUBLE_EQ(back.time_stuck_s, 5.125);
+  EXPECT_EQ(back.replans, 4);
+  EXPECT_DOUBLE_EQ(*back.replan_wall_median_ms, 2.25);
+  EXPECT_DOUBLE_EQ(*back.replan_wall_max_ms, 3.0);
+  // no obstacle post and no replan: empty cells, read back as absent
+  r.mean_clearance_m = std::numeric_limits<double>::infinity();
+  r.replan_wall_s.clear();
+  const EpisodeRow bare = parseEpisodeRow(makeEpisodeRow(plan, e, r).line, "test");
+  EXPECT_FALSE(bare.mean_clearance_m.has_value());
+  EXPECT_EQ(bare.replans, 0);
+  EXPECT_FALSE(bare.replan_wall_median_ms.has_value());
+  EXPECT_FALSE(bare.replan_wall_max_ms.has_value());
+  // a row of the older 13-column format is refused
+  EXPECT_THROW(
+      parseEpisodeRow("g,go_to_goal,slalom,left,1,collision,,0.8,0.0,1,4.0,120,0.0", "old"),
+      ConfigError);
+}
+
 TEST(ExperimentRun, InterruptedAndResumedEqualsUninterrupted) {
   const ExperimentPlan plan = parse(kSmall);
   // uninterrupted, two workers
@@ -263,7 +354,16 @@ TEST(ExperimentRun, InterruptedAndResumedEqualsUninterrupted) {
   EXPECT_EQ(c.resumed, 2u);
   EXPECT_EQ(c.ran, 4u);
   ASSERT_TRUE(c.complete());
-  EXPECT_EQ(readFile(part / "episodes.csv"), readFile(full / "episodes.csv"));
+  // every row and every reproducible column equal; only the wall-clock columns may differ
+  const auto reproducible = [](const std::string& text) {
+    std::istringstream in(text);
+    std::string line, out;
+    while (std::getline(in, line)) out += reproducibleColumns(line) + "\n";
+    return out;
+  };
+  EXPECT_EQ(reproducible(readFile(part / "episodes.csv")),
+            reproducible(readFile(full / "episodes.csv")));
+  EXPECT_EQ(readFile(part / "episodes.csv").rfind(episodesCsvHeader() + "\n", 0), 0u);
 
   // nothing left to run
   const RunReport d = runPlan(plan, r);
@@ -274,6 +374,35 @@ TEST(ExperimentRun, InterruptedAndResumedEqualsUninterrupted) {
   ExperimentPlan other = plan;
   other.seeds.push_back(4);
   EXPECT_THROW(runPlan(other, r), ConfigError);
+
+  // a directory of this experiment whose episodes.csv has an older format is refused, not mixed
+  const fs::path old_dir = tempDir("old_format");
+  fs::create_directories(old_dir);
+  fs::copy_file(full / "experiment.fingerprint", old_dir / "experiment.fingerprint");
+  {
+    std::ofstream csv(old_dir / "episodes.csv", std::ios::binary);
+    csv << "arm,planner,scenario,start,seed,outcome,time_to_goal_s,path_length_m,min_clearance_m,"
+           "contacts,sim_time_s,camera_frames,barn_score\n";
+  }
+  RunOptions old_opts;
+  old_opts.dir = old_dir;
+  try {
+    runPlan(plan, old_opts);
+    ADD_FAILURE() << "an older episodes.csv was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("not an episodes.csv of this turf version"),
+              std::string::npos)
+        << e.what();
+  }
+
+  // the summary has bootstrap intervals of the medians and says how they were made
+  const std::string md = readFile(full / "summary.md");
+  EXPECT_NE(md.find("percentile-bootstrap 95% intervals (2000 resamples, seed 11)"),
+            std::string::npos);
+  EXPECT_NE(md.find("median mean clearance m (95% CI)"), std::string::npos);
+  const std::string json = readFile(full / "summary.json");
+  EXPECT_NE(json.find("\"bootstrap95\""), std::string::npos);
+  EXPECT_NE(json.find("\"median_mean_clearance_m\""), std::string::npos);
 }
 
 }  // namespace

@@ -90,6 +90,10 @@ struct AgentTelemetry {
   bool walking = true;         ///< false while limp, getting up or blending back into the walk
   GameAction game_action = GameAction::Play;  ///< what the game state makes it do
   std::string game_reason;  ///< why ("ready", "set", "penalised", ...); empty without a state
+  /// Wall time of each planning decision, s (measured only): the Planner::plan() call of every
+  /// tick in which the planner searched (PlanResult::planning_time_s > 0) or made a new plan
+  /// (PlanResult::replanned: path planners' accepted searches, reactive planners' every call).
+  std::vector<double> replan_wall_s;
 };
 
 /// An agent driving one robot. Not thread-safe; many agents may live in one process.

@@ -1,12 +1,14 @@
 // Reports of an experiment (issue 11 item 5), computed from the episode rows alone (so a resumed
 // or merged directory reports the same): per arm and per (arm, scenario, start) the reach rate
-// with a Wilson 95% interval, outcome counts, medians; paired comparisons of every two arms over
-// the episodes both ran (same scenario, start and seed) with McNemar's exact test; a paths plot
-// per (scenario, start) with every arm's true paths overlaid; OMPL's benchmark log format (one
-// "experiment" per log, every arm a "planner", every episode a "run") for
-// ompl_benchmark_statistics and Planner Arena.
+// with a Wilson 95% interval, outcome counts, medians with percentile-bootstrap 95% intervals;
+// paired comparisons of every two arms over the episodes both ran (same scenario, start and seed)
+// with McNemar's exact test; a paths plot per (scenario, start) with every arm's true paths
+// overlaid; OMPL's benchmark log format (one "experiment" per log, every arm a "planner", every
+// episode a "run") for ompl_benchmark_statistics and Planner Arena.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -17,7 +19,31 @@
 
 namespace turf::apps {
 
-/// Summary of a group of episodes (one arm, or one arm on one scenario and start).
+/// Resamples of every bootstrap interval in the reports.
+inline constexpr int kBootstrapResamples = 2000;
+/// Seed of every bootstrap interval in the reports (the same resampling for every group, so
+/// the reports are the same bytes for the same rows).
+inline constexpr std::uint64_t kBootstrapSeed = 11;
+
+/// A sample median with a percentile-bootstrap interval.
+struct MedianInterval {
+  int n = 0;            ///< values
+  double median = NAN;  ///< sample median (NaN when n = 0)
+  double low = NAN;     ///< lower end of the interval (NaN when n = 0)
+  double high = NAN;    ///< upper end of the interval (NaN when n = 0)
+};
+
+/// Percentile bootstrap interval of the median (Efron & Tibshirani 1993, ch. 13): `resamples`
+/// resamples of `values` with replacement, drawn with SplitMix64 from `seed` (so the same on
+/// every machine and library), each one's median; the interval is their (1 - level) / 2 and
+/// (1 + level) / 2 quantiles (linear interpolation between order statistics). Deterministic
+/// for a seed; one value gives [v, v]; none gives NaN. Throws std::invalid_argument for
+/// resamples < 1 or level outside (0, 1).
+MedianInterval bootstrapMedian(const std::vector<double>& values, std::uint64_t seed,
+                               int resamples = kBootstrapResamples, double level = 0.95);
+
+/// Summary of a group of episodes (one arm, or one arm on one scenario and start). Medians come
+/// with percentile-bootstrap 95% intervals (kBootstrapResamples, kBootstrapSeed).
 struct GroupSummary {
   std::string arm;                           ///< arm name
   std::string planner;                       ///< planner name
@@ -27,10 +53,16 @@ struct GroupSummary {
   int reached = 0;                           ///< of them reached
   std::map<std::string, int> outcomes;       ///< count per outcome name
   double reach_low = 0.0, reach_high = 0.0;  ///< Wilson 95% interval of the reach rate
-  double median_time_to_goal_s = 0.0;        ///< over reached episodes (NaN when none)
-  double median_min_clearance_m = 0.0;       ///< over all episodes
-  double median_path_length_m = 0.0;         ///< over all episodes
+  MedianInterval time_to_goal_s;             ///< over reached episodes
+  MedianInterval min_clearance_m;            ///< over all episodes
+  MedianInterval mean_clearance_m;           ///< over episodes with an obstacle post
+  MedianInterval path_length_m;              ///< over all episodes
+  MedianInterval time_stuck_s;               ///< over all episodes
   double mean_barn_score = 0.0;              ///< over all episodes
+  /// Median over the episodes of each one's median replan wall time, ms (NaN when none
+  /// replanned). Wall clock: differs between runs of the same rows' episodes.
+  double replan_wall_median_ms = NAN;
+  double replan_wall_max_ms = NAN;  ///< largest replan wall time of any episode, ms (wall clock)
 };
 
 /// Paired comparison of two arms over the episodes both ran.
@@ -87,7 +119,8 @@ std::string omplBenchmarkLog(const ExperimentPlan& plan, const std::vector<Episo
 /// Scenarios (in plan order) that get a paths plot and a per-start OMPL log.
 inline constexpr std::size_t kMaxPlottedScenarios = 12;
 
-/// Writes summary.md, summary.json, boxplots.png (time to goal and minimum clearance per arm),
+/// Writes summary.md, summary.json, boxplots.png (time to goal, minimum and mean clearance per
+/// arm),
 /// ompl_benchmark.log (all episodes), ompl/SCENARIO_START.log
 /// and paths_SCENARIO_START.png (per start of the first kMaxPlottedScenarios scenarios).
 void writeReports(const ExperimentPlan& plan, const RunReport& report,

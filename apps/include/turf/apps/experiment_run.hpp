@@ -5,8 +5,10 @@
 // ends; its true path goes to DIR/paths/. A stop request (Ctrl-C) stops the workers and keeps
 // what finished. Running the same plan again with the same DIR runs only the missing episodes;
 // a different plan (another fingerprint) is refused. When a run ends, episodes.csv is rewritten
-// (atomically) in the plan's canonical order, so a complete directory's episodes.csv is the
-// same bytes whatever the worker count, interruptions and resumes.
+// (atomically) in the plan's canonical order, so a complete directory's episodes.csv has the
+// same rows in the same order whatever the worker count, interruptions and resumes, and the same
+// bytes in every column but the two wall-clock ones at the end of each row (replan times: see
+// kEpisodeCsvReproducibleColumns).
 #pragma once
 
 #include <cstddef>
@@ -36,8 +38,26 @@ struct EpisodeRow {
   double sim_time_s = 0.0;               ///< simulated time at the end
   long camera_frames = 0;                ///< frames the agent received
   double barn_score = 0.0;               ///< BARN-style score (see barnScore())
-  std::string line;                      ///< the CSV line as written (no newline)
+  /// Time-averaged clearance to the nearest obstacle post (empty: the layout has none), m.
+  std::optional<double> mean_clearance_m;
+  double time_stuck_s = 0.0;  ///< seconds without progress (scenarios::timeStuck())
+  int replans = 0;            ///< planning decisions the agent made (reproducible)
+  /// Median and largest wall time of one planning decision, ms (empty when none). Wall-clock
+  /// measurements: the only columns of episodes.csv that differ between two runs.
+  std::optional<double> replan_wall_median_ms;
+  std::optional<double> replan_wall_max_ms;  ///< see replan_wall_median_ms
+  std::string line;                          ///< the CSV line as written (no newline)
 };
+
+/// Columns of an episodes.csv line.
+inline constexpr std::size_t kEpisodeCsvColumns = 18;
+/// The leading columns that are reproducible (the same bytes whatever the worker count,
+/// resumes, shards or machine load); the ones after them (replan_wall_median_ms,
+/// replan_wall_max_ms) are wall-clock measurements.
+inline constexpr std::size_t kEpisodeCsvReproducibleColumns = 16;
+/// The reproducible part of an episodes.csv line: its first kEpisodeCsvReproducibleColumns
+/// columns (no trailing comma). Equal for every run of the same episode.
+std::string reproducibleColumns(const std::string& line);
 
 /// Reference walking speed of the BARN-style score, m/s (the walk's top forward speed in
 /// kinematic fidelity is about this; BARN's own 2 m/s would floor every score at 0.125).
@@ -47,7 +67,9 @@ inline constexpr double kBarnReferenceSpeed_m_s = 0.3;
 /// distance / kBarnReferenceSpeed_m_s (the straight line is a lower bound of any path's length).
 double barnScore(bool reached, double time_to_goal_s, double straight_distance_m);
 
-/// Header line of episodes.csv (no newline).
+/// Header line of episodes.csv (no newline): arm, planner, scenario, start, seed, outcome,
+/// time_to_goal_s, path_length_m, min_clearance_m, mean_clearance_m, contacts, time_stuck_s,
+/// sim_time_s, camera_frames, barn_score, replans, replan_wall_median_ms, replan_wall_max_ms.
 const std::string& episodesCsvHeader();
 /// An EpisodeRow from a finished episode (fills `line` too).
 EpisodeRow makeEpisodeRow(const ExperimentPlan& plan, const PlannedEpisode& e,
@@ -109,9 +131,11 @@ RunReport runPlan(const ExperimentPlan& plan, const RunOptions& options);
 std::filesystem::path shardDirectory(const std::filesystem::path& dir, int k, int n);
 
 /// Joins the shards found under `dir` (shard_*_of_N, all of one N) into dir/episodes.csv in
-/// canonical order, the same bytes as a single run's. Throws ConfigError when a shard holds
-/// another experiment, the shards disagree on N, or an episode appears twice. The report says
-/// how many episodes are missing (complete() false when some are).
+/// canonical order, as a single run's (reproducible columns equal byte for byte). Throws
+/// ConfigError when `dir` has no shards, a shard holds another experiment or an older
+/// episodes.csv format, the shards disagree on N, or an episode appears twice with different
+/// reproducible columns (the first place's row is kept when only the wall-clock columns
+/// differ). The report says how many episodes are missing (complete() false when some are).
 RunReport mergeShards(const ExperimentPlan& plan, const std::filesystem::path& dir);
 
 /// File of an episode's true path (x_m,y_m per pose sample) under `dir`.

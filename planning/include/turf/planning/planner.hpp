@@ -71,8 +71,11 @@ struct PlanResult {
   PlanStatus status = PlanStatus::Ok;      ///< outcome
   std::optional<VelocityCommand> command;  ///< velocity to walk with (empty: follow the path)
   std::vector<Eigen::Vector2d> path_odom;  ///< planned path, robot first (may be empty)
-  bool replanned = false;                  ///< a new path was computed in this call
-  double planning_time_s = 0.0;            ///< wall time of the search (0 when none ran)
+  /// A new plan was made in this call: a path planner accepted a new path; a reactive planner
+  /// (no search, e.g. the potential field) computed its command afresh (every call short of
+  /// the goal).
+  bool replanned = false;
+  double planning_time_s = 0.0;  ///< wall time of the search (0 when none ran)
 };
 
 /// A swappable planner. Implementations keep their own state between calls; one owner, not

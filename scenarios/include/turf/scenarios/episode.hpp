@@ -57,7 +57,29 @@ struct EpisodeResult {
   bool stopped = false;        ///< interrupted by the stop request
   double wall_time_s = 0.0;    ///< wall time of the loop (measured, not used in it)
   double render_time_s = 0.0;  ///< part of wall time spent advancing the backend
+  /// Time-averaged clearance of the footprint to the nearest obstacle post until the outcome
+  /// was decided (referee, ground truth), m; +infinity when there is no obstacle post.
+  double mean_clearance_m = 0.0;
+  double time_stuck_s = 0.0;  ///< seconds without progress on the true pose log (timeStuck())
+  /// Wall time of each planning decision the agent made (AgentTelemetry::replan_wall_s), s;
+  /// measured, so not reproducible: never part of a deterministic output.
+  std::vector<double> replan_wall_s;
 };
+
+/// When the robot counts as making no progress (timeStuck()).
+struct StuckTimeParams {
+  double window_s = 2.0;   ///< length of a window, s
+  double radius_m = 0.10;  ///< the torso stayed within this distance of where the window began
+};
+
+/// Seconds the robot made no progress, from a pose log's true torso positions: the total length
+/// of the union of every complete window [t_i, t_i + window_s] (t_i a sample's time; complete:
+/// the log reaches its end) in which every logged position stays within radius_m of the one at
+/// t_i. Standing, shuffling or turning on the spot counts; walking slower than about
+/// radius_m / window_s (0.05 m/s by default, a sixth of the walk's top speed) counts too. A stop
+/// shorter than window_s, or one cut short by the end of the log, does not. Needs truth in the
+/// log (a hardware run without truth logs zeros: everything counts as stuck).
+double timeStuck(const std::vector<PoseSample>& poses, const StuckTimeParams& params = {});
 
 /// The world of an episode: the scenario's layout with one robot at `start`, standing in the
 /// walk's crouch.

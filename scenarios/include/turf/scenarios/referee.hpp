@@ -3,7 +3,8 @@
 // reached (true position within the goal tolerance), collision (a robot link touched a post,
 // goalpost, soccer goal or another robot), fell, stuck (no progress toward the goal within a
 // window, judged on truth with planning::StuckDetector) and timeout; with the metrics of the
-// episode (time to goal, true path length, minimum clearance to obstacle posts, contacts).
+// episode (time to goal, true path length, minimum and time-averaged clearance to obstacle posts,
+// contacts).
 // Agents never read it.
 #pragma once
 
@@ -55,6 +56,9 @@ struct RobotRecord {
   double min_clearance_m = 0.0;                  ///< smallest footprint clearance to obstacle posts
   int contacts = 0;                              ///< collisions begun (isCollision kinds)
   std::vector<world::ContactEvent> contact_log;  ///< every contact event involving the robot
+  /// Time-averaged footprint clearance to obstacle posts over the judged steps (each step's
+  /// clearance weighted by the step's duration), m; +infinity when there is no obstacle post.
+  double mean_clearance_m = 0.0;
 };
 
 /// The referee of navigation episodes. Not thread-safe; one per run.
@@ -81,12 +85,16 @@ class Referee final : public Judge {
 
  private:
   void decide(int i, Outcome o, double t);
+  void updateMeanClearance(std::size_t i, double t, double clearance_m);
 
   EpisodeLimits limits_;
   std::vector<RobotTask> tasks_;
   std::vector<RobotRecord> records_;
   std::vector<planning::StuckDetector> progress_;
   std::vector<hal::Pose2> last_truth_;
+  std::vector<double> last_time_s_;        // time of each robot's last judged step
+  std::vector<double> clearance_sum_m_s_;  // integral of clearance over judged time
+  std::vector<double> clearance_time_s_;   // judged time
   std::vector<world::ContactEvent> other_contacts_;
 };
 
