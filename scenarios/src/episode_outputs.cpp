@@ -207,6 +207,9 @@ std::string resultJson(const EpisodeResult& r) {
   j["time_to_goal_s"] = r.time_to_goal_s ? nlohmann::json(*r.time_to_goal_s) : nlohmann::json();
   j["path_length_m"] = r.path_length_m;
   j["min_clearance_m"] = r.min_clearance_m;
+  j["mean_clearance_m"] =
+      std::isfinite(r.mean_clearance_m) ? nlohmann::json(r.mean_clearance_m) : nlohmann::json();
+  j["time_stuck_s"] = r.time_stuck_s;
   j["contacts"] = r.contacts;
   j["sim_time_s"] = r.sim_time_s;
   j["camera_frames"] = r.camera_frames;
