@@ -99,6 +99,14 @@ TEST(ExperimentPlan, ShippedAbSlalomLoads) {
   EXPECT_FALSE(isExperimentFile(std::string(TURF_SOURCE_DIR) + "/scenarios/slalom.yaml"));
 }
 
+TEST(ExperimentPlan, ShippedSpeedBenchmarkIsThreeHundredEpisodes) {
+  const ExperimentPlan p = loadExperimentPlan(
+      std::string(TURF_SOURCE_DIR) + "/scenarios/ab_speed.yaml", testing::defaultLutPath());
+  ASSERT_EQ(p.arms.size(), 2u);
+  EXPECT_EQ(p.arms[1].planner, "ompl_bitstar");
+  EXPECT_EQ(planEpisodes(p).size(), 300u);  // 2 arms x 3 starts x 50 seeds
+}
+
 TEST(ExperimentPlan, RefusesUnknownKeysWithFileLineAndKey) {
   std::string e = errorOf(std::string(kSmall) + "sedes: 4\n");
   EXPECT_NE(e.find("test_ab.yaml:9:1"), std::string::npos) << e;
