@@ -302,11 +302,14 @@ void drawBoxPanel(cv::Mat& img, int x0, int width, const std::string& title,
     return bottom - static_cast<int>(std::lround((v - lo) / (hi - lo) * (bottom - top)));
   };
   const cv::Scalar axis(60, 60, 60), grid(225, 225, 225);
+  // enough decimals that the six tick labels differ (a narrow range needs more than two)
+  const int digits = std::clamp(static_cast<int>(std::ceil(-std::log10((hi - lo) / 5))), 1, 6);
+  const std::string tick_format = "%." + std::to_string(digits) + "f";
   for (int k = 0; k <= 5; ++k) {
     const double v = lo + k * (hi - lo) / 5;
     cv::line(img, {left, py(v)}, {x0 + width - 10, py(v)}, grid, 1);
-    cv::putText(img, num(v, "%.2f"), {x0 + 5, py(v) + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.38, axis, 1,
-                cv::LINE_AA);
+    cv::putText(img, num(v, tick_format.c_str()), {x0 + 5, py(v) + 4}, cv::FONT_HERSHEY_SIMPLEX,
+                0.38, axis, 1, cv::LINE_AA);
   }
   cv::rectangle(img, {left, top}, {x0 + width - 10, bottom}, axis, 1);
   cv::putText(img, title, {x0 + 10, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
