@@ -374,7 +374,7 @@ ExperimentPlan parseExperimentPlan(const std::string& text, const std::string& n
   std::set<std::string> arm_names;
   for (std::size_t i = 0; i < arms.size(); ++i) {
     Reader a(arms[i], name, "arms[" + std::to_string(i) + "]");
-    refuseUnknown(a, {"name", "planner", "planner_params"});
+    refuseUnknown(a, {"name", "planner", "planner_params", "behaviour"});
     ExperimentArm arm;
     arm.planner = a.required<std::string>("planner");
     arm.name = a.optional<std::string>("name", arm.planner);
@@ -385,6 +385,12 @@ ExperimentPlan parseExperimentPlan(const std::string& text, const std::string& n
       Reader p = a.child("planner_params");
       arm.planner_params = scenarios::paramTexts(p);
       for (const std::string& k : p.keys()) p.accept(k);
+    }
+    if (a.has("behaviour")) {
+      const std::string b = a.required<std::string>("behaviour");
+      arm.behaviour = scenarios::parseBehaviour(b);
+      if (!arm.behaviour)
+        a.fail("unknown behaviour '" + b + "' (known: navigate, dribble)", "behaviour");
     }
     a.finish();
     plan.arms.push_back(std::move(arm));
@@ -404,6 +410,7 @@ void checkPlan(const ExperimentPlan& plan) {
       scenarios::AgentOverrides o;
       o.planner = arm.planner;
       o.planner_params = arm.planner_params;
+      o.behaviour = arm.behaviour;
       o.default_lut_path = plan.default_lut_path;
       try {
         scenarios::makeAgentConfig(ps.scenario, ps.scenario.starts.begin()->second, o, 1);
@@ -446,7 +453,9 @@ std::string resolvedPlanText(const ExperimentPlan& plan) {
   os << "turf experiment plan v1\n";
   os << "name " << plan.name << "\n";
   for (const ExperimentArm& a : plan.arms) {
-    os << "arm " << a.name << " planner " << a.planner << "\n";
+    os << "arm " << a.name << " planner " << a.planner;
+    if (a.behaviour) os << " behaviour " << scenarios::toString(*a.behaviour);
+    os << "\n";
     for (const core::ParamText& p : a.planner_params)
       os << "  param " << p.key << " = " << p.value << "\n";
   }

@@ -94,6 +94,7 @@ struct Worker {
     o.seed = e.seed;
     o.overrides.planner = plan.arms[e.arm].planner;
     o.overrides.planner_params = plan.arms[e.arm].planner_params;
+    o.overrides.behaviour = plan.arms[e.arm].behaviour;
     o.overrides.default_lut_path = plan.default_lut_path;
     o.duration_s = plan.duration_s;
     o.stop = options.stop;
@@ -205,7 +206,7 @@ const std::string& episodesCsvHeader() {
   static const std::string h =
       "arm,planner,scenario,start,seed,outcome,time_to_goal_s,path_length_m,min_clearance_m,"
       "mean_clearance_m,contacts,time_stuck_s,sim_time_s,camera_frames,barn_score,replans,"
-      "replan_wall_median_ms,replan_wall_max_ms";
+      "behaviour,ball_to_goal_m,ball_post_contacts,replan_wall_median_ms,replan_wall_max_ms";
   return h;
 }
 
@@ -232,6 +233,9 @@ EpisodeRow makeEpisodeRow(const ExperimentPlan& plan, const PlannedEpisode& e,
   if (std::isfinite(r.mean_clearance_m)) row.mean_clearance_m = r.mean_clearance_m;
   row.time_stuck_s = r.time_stuck_s;
   row.replans = static_cast<int>(r.replan_wall_s.size());
+  row.behaviour = r.behaviour;
+  row.ball_to_goal_m = r.ball_to_goal_m;
+  row.ball_post_contacts = r.ball_post_contacts;
   if (!r.replan_wall_s.empty()) {
     std::vector<double> ms = r.replan_wall_s;
     for (double& v : ms) v *= 1000.0;
@@ -250,7 +254,8 @@ EpisodeRow makeEpisodeRow(const ExperimentPlan& plan, const PlannedEpisode& e,
      << opt("%.4f", row.mean_clearance_m) << ',' << row.contacts << ','
      << fmt("%.3f", row.time_stuck_s) << ',' << fmt("%.3f", row.sim_time_s) << ','
      << row.camera_frames << ',' << fmt("%.4f", row.barn_score) << ',' << row.replans << ','
-     << opt("%.4f", row.replan_wall_median_ms) << ',' << opt("%.4f", row.replan_wall_max_ms);
+     << row.behaviour << ',' << opt("%.4f", row.ball_to_goal_m) << ',' << row.ball_post_contacts
+     << ',' << opt("%.4f", row.replan_wall_median_ms) << ',' << opt("%.4f", row.replan_wall_max_ms);
   row.line = os.str();
   return row;
 }
@@ -293,8 +298,13 @@ EpisodeRow parseEpisodeRow(const std::string& line, const std::string& origin) {
   r.camera_frames = static_cast<long>(num(c[13], "camera_frames"));
   r.barn_score = num(c[14], "barn_score");
   r.replans = static_cast<int>(num(c[15], "replans"));
-  if (!c[16].empty()) r.replan_wall_median_ms = num(c[16], "replan_wall_median_ms");
-  if (!c[17].empty()) r.replan_wall_max_ms = num(c[17], "replan_wall_max_ms");
+  if (c[16] != "navigate" && c[16] != "dribble")
+    throw ConfigError(origin + ": column behaviour: unknown behaviour '" + c[16] + "'");
+  r.behaviour = c[16];
+  if (!c[17].empty()) r.ball_to_goal_m = num(c[17], "ball_to_goal_m");
+  r.ball_post_contacts = static_cast<int>(num(c[18], "ball_post_contacts"));
+  if (!c[19].empty()) r.replan_wall_median_ms = num(c[19], "replan_wall_median_ms");
+  if (!c[20].empty()) r.replan_wall_max_ms = num(c[20], "replan_wall_max_ms");
   r.line = line;
   return r;
 }

@@ -99,6 +99,27 @@ TEST(ExperimentPlan, ShippedAbSlalomLoads) {
   EXPECT_FALSE(isExperimentFile(std::string(TURF_SOURCE_DIR) + "/scenarios/slalom.yaml"));
 }
 
+TEST(ExperimentPlan, ArmsMayRunABehaviour) {
+  const ExperimentPlan p = loadExperimentPlan(
+      std::string(TURF_SOURCE_DIR) + "/scenarios/ab_dribble.yaml", testing::defaultLutPath());
+  ASSERT_EQ(p.arms.size(), 3u);
+  for (const ExperimentArm& a : p.arms) {
+    ASSERT_TRUE(a.behaviour.has_value()) << a.name;
+    EXPECT_EQ(*a.behaviour, scenarios::Behaviour::Dribble);
+  }
+  EXPECT_EQ(planEpisodes(p).size(), 180u);  // 3 arms x 3 starts x 20 seeds
+  // the behaviour is part of what the fingerprint hashes
+  EXPECT_NE(resolvedPlanText(p).find("behaviour dribble"), std::string::npos);
+  // an unknown behaviour, and dribbling on a scenario without a ball, are refused
+  const std::string bad = std::string(kSmall).replace(
+      std::string(kSmall).find("planner: go_to_goal}"), 20, "planner: go_to_goal, behaviour: fly}");
+  EXPECT_NE(errorOf(bad).find("unknown behaviour 'fly'"), std::string::npos) << errorOf(bad);
+  const std::string no_ball =
+      std::string(kSmall).replace(std::string(kSmall).find("planner: go_to_goal}"), 20,
+                                  "planner: go_to_goal, behaviour: dribble}");
+  EXPECT_NE(errorOf(no_ball).find("needs a ball"), std::string::npos) << errorOf(no_ball);
+}
+
 TEST(ExperimentPlan, ShippedSpeedBenchmarkIsThreeHundredEpisodes) {
   const ExperimentPlan p = loadExperimentPlan(
       std::string(TURF_SOURCE_DIR) + "/scenarios/ab_speed.yaml", testing::defaultLutPath());
@@ -292,10 +313,10 @@ TEST(ExperimentRun, EpisodeRowHasTheNewMetricsAndRoundTrips) {
   const EpisodeRow row = makeEpisodeRow(plan, e, r);
   EXPECT_EQ(row.line,
             "pf,potential_field,slalom,left,2,stuck,,1.2500,0.0500,0.3123,0,5.125,14.000,0,0.0000,"
-            "4,2.2500,3.0000");
-  EXPECT_EQ(
-      reproducibleColumns(row.line),
-      "pf,potential_field,slalom,left,2,stuck,,1.2500,0.0500,0.3123,0,5.125,14.000,0,0.0000,4");
+            "4,navigate,,0,2.2500,3.0000");
+  EXPECT_EQ(reproducibleColumns(row.line),
+            "pf,potential_field,slalom,left,2,stuck,,1.2500,0.0500,0.3123,0,5.125,14.000,0,0.0000,"
+            "4,navigate,,0");
   const EpisodeRow back = parseEpisodeRow(row.line, "test");
   EXPECT_EQ(back.line, row.line);
   ASSERT_TRUE(back.mean_clearance_m.has_value());
@@ -312,6 +333,15 @@ TEST(ExperimentRun, EpisodeRowHasTheNewMetricsAndRoundTrips) {
   EXPECT_EQ(bare.replans, 0);
   EXPECT_FALSE(bare.replan_wall_median_ms.has_value());
   EXPECT_FALSE(bare.replan_wall_max_ms.has_value());
+  // a dribbling episode: the ball's distance and post contacts round-trip
+  r.behaviour = "dribble";
+  r.ball_to_goal_m = 0.2468;
+  r.ball_post_contacts = 2;
+  const EpisodeRow dribble = parseEpisodeRow(makeEpisodeRow(plan, e, r).line, "test");
+  EXPECT_EQ(dribble.behaviour, "dribble");
+  ASSERT_TRUE(dribble.ball_to_goal_m.has_value());
+  EXPECT_DOUBLE_EQ(*dribble.ball_to_goal_m, 0.2468);
+  EXPECT_EQ(dribble.ball_post_contacts, 2);
   // a row of the older 13-column format is refused
   EXPECT_THROW(
       parseEpisodeRow("g,go_to_goal,slalom,left,1,collision,,0.8,0.0,1,4.0,120,0.0", "old"),

@@ -22,6 +22,9 @@ struct ExperimentArm {
   std::string name;                             ///< unique arm name (a CSV column value)
   std::string planner;                          ///< planner registry name (any registered one)
   std::vector<core::ParamText> planner_params;  ///< applied on top of the scenario's
+  /// The task it runs instead of the scenario's (`behaviour: navigate|dribble`); empty: the
+  /// scenario's own.
+  std::optional<scenarios::Behaviour> behaviour;
 };
 
 /// One scenario of a plan, with the text it was parsed from (part of the fingerprint).
