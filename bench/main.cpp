@@ -1,11 +1,11 @@
-// turf_bench's main: the process settings of the turf program (core/allocator.hpp), then Google
-// Benchmark's usual flags and run.
+// turf_bench's main: the process settings of the turf program (core/process_tuning.hpp), then
+// Google Benchmark's usual flags and run.
 #include <benchmark/benchmark.h>
 
-#include "turf/core/allocator.hpp"
+#include "turf/core/process_tuning.hpp"
 
 int main(int argc, char** argv) {
-  turf::core::keepFrameBuffersMapped();
+  turf::core::tuneProcessForRendering();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

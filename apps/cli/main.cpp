@@ -8,10 +8,10 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
-#include "turf/core/allocator.hpp"
+#include "turf/core/process_tuning.hpp"
 
 int main(int argc, char** argv) {
-  turf::core::keepFrameBuffersMapped();  // frames without page faults (core/allocator.hpp)
+  turf::core::tuneProcessForRendering();  // malloc and llvmpipe settings (core/process_tuning.hpp)
   CLI::App app{
       "turf: a humanoid obstacle-avoidance sandbox (Bullet world, OSMesa cameras, "
       "the seed paper's perception and planners, a Dynamixel HAL)"};
