@@ -236,6 +236,7 @@ std::vector<PlanScenario> generateLayouts(const LayoutSpec& l, const std::string
     char label[32];
     std::snprintf(label, sizeof label, "_L%03d", k);
     ps.label = base.name + label;
+    ps.layout = k;
     ps.scenario.name = ps.label;
     std::ostringstream text;
     text << base_text << (base_text.empty() || base_text.back() == '\n' ? "" : "\n")

@@ -206,7 +206,8 @@ const std::string& episodesCsvHeader() {
   static const std::string h =
       "arm,planner,scenario,start,seed,outcome,time_to_goal_s,path_length_m,min_clearance_m,"
       "mean_clearance_m,contacts,time_stuck_s,sim_time_s,camera_frames,barn_score,replans,"
-      "behaviour,ball_to_goal_m,ball_post_contacts,replan_wall_median_ms,replan_wall_max_ms";
+      "behaviour,ball_to_goal_m,ball_post_contacts,layout,replan_wall_median_ms,"
+      "replan_wall_max_ms";
   return h;
 }
 
@@ -236,6 +237,11 @@ EpisodeRow makeEpisodeRow(const ExperimentPlan& plan, const PlannedEpisode& e,
   row.behaviour = r.behaviour;
   row.ball_to_goal_m = r.ball_to_goal_m;
   row.ball_post_contacts = r.ball_post_contacts;
+  if (const auto& k = plan.scenarios[e.scenario].layout) {
+    char name[16];
+    std::snprintf(name, sizeof name, "L%03d", *k);
+    row.layout = name;
+  }
   if (!r.replan_wall_s.empty()) {
     std::vector<double> ms = r.replan_wall_s;
     for (double& v : ms) v *= 1000.0;
@@ -255,7 +261,8 @@ EpisodeRow makeEpisodeRow(const ExperimentPlan& plan, const PlannedEpisode& e,
      << fmt("%.3f", row.time_stuck_s) << ',' << fmt("%.3f", row.sim_time_s) << ','
      << row.camera_frames << ',' << fmt("%.4f", row.barn_score) << ',' << row.replans << ','
      << row.behaviour << ',' << opt("%.4f", row.ball_to_goal_m) << ',' << row.ball_post_contacts
-     << ',' << opt("%.4f", row.replan_wall_median_ms) << ',' << opt("%.4f", row.replan_wall_max_ms);
+     << ',' << row.layout << ',' << opt("%.4f", row.replan_wall_median_ms) << ','
+     << opt("%.4f", row.replan_wall_max_ms);
   row.line = os.str();
   return row;
 }
@@ -303,8 +310,9 @@ EpisodeRow parseEpisodeRow(const std::string& line, const std::string& origin) {
   r.behaviour = c[16];
   if (!c[17].empty()) r.ball_to_goal_m = num(c[17], "ball_to_goal_m");
   r.ball_post_contacts = static_cast<int>(num(c[18], "ball_post_contacts"));
-  if (!c[19].empty()) r.replan_wall_median_ms = num(c[19], "replan_wall_median_ms");
-  if (!c[20].empty()) r.replan_wall_max_ms = num(c[20], "replan_wall_max_ms");
+  r.layout = c[19];
+  if (!c[20].empty()) r.replan_wall_median_ms = num(c[20], "replan_wall_median_ms");
+  if (!c[21].empty()) r.replan_wall_max_ms = num(c[21], "replan_wall_max_ms");
   r.line = line;
   return r;
 }

@@ -17,7 +17,7 @@ fails=0
 ok() { echo "ok   $*"; }
 fail() { echo "FAIL $*"; fails=$((fails + 1)); }
 # the reproducible part of an episodes.csv: every column but the two wall-clock ones at the end
-repro() { cut -d, -f1-19 "$1"; }
+repro() { cut -d, -f1-20 "$1"; }
 same_repro() { cmp -s <(repro "$1") <(repro "$2"); }
 
 cat > "$work/ab.yaml" <<YAML
@@ -45,10 +45,10 @@ fi
 
 # 1b. the new columns: mean clearance, time stuck, replans, replan wall times (ms)
 header="$(head -1 "$work/full/episodes.csv")"
-want="arm,planner,scenario,start,seed,outcome,time_to_goal_s,path_length_m,min_clearance_m,mean_clearance_m,contacts,time_stuck_s,sim_time_s,camera_frames,barn_score,replans,behaviour,ball_to_goal_m,ball_post_contacts,replan_wall_median_ms,replan_wall_max_ms"
-bad_rows=$(awk -F, 'NR > 1 && !(NF == 21 && $10 ~ /^-?[0-9]+\.[0-9][0-9][0-9][0-9]$/ && $10 + 0 >= $9 + 0 &&
-  $12 ~ /^[0-9]+\.[0-9][0-9][0-9]$/ && $16 > 0 && $17 == "navigate" && $18 == "" && $19 == 0 &&
-  $20 ~ /^[0-9]+\.[0-9][0-9][0-9][0-9]$/ && $21 + 0 >= $20 + 0)' "$work/full/episodes.csv" | wc -l)
+want="arm,planner,scenario,start,seed,outcome,time_to_goal_s,path_length_m,min_clearance_m,mean_clearance_m,contacts,time_stuck_s,sim_time_s,camera_frames,barn_score,replans,behaviour,ball_to_goal_m,ball_post_contacts,layout,replan_wall_median_ms,replan_wall_max_ms"
+bad_rows=$(awk -F, 'NR > 1 && !(NF == 22 && $10 ~ /^-?[0-9]+\.[0-9][0-9][0-9][0-9]$/ && $10 + 0 >= $9 + 0 &&
+  $12 ~ /^[0-9]+\.[0-9][0-9][0-9]$/ && $16 > 0 && $17 == "navigate" && $18 == "" && $19 == 0 && $20 == "" &&
+  $21 ~ /^[0-9]+\.[0-9][0-9][0-9][0-9]$/ && $22 + 0 >= $21 + 0)' "$work/full/episodes.csv" | wc -l)
 if [[ "$header" == "$want" && $bad_rows -eq 0 ]] &&
    grep -q "median mean clearance m (95% CI)" "$work/full/summary.md" &&
    grep -q '"bootstrap95"' "$work/full/summary.json"; then

@@ -98,7 +98,7 @@ took=$(( $(date +%s) - start ))
 fails=0
 if [[ -n "$(squeue -h 2>/dev/null)" ]]; then echo "FAIL jobs still queued after 300 s: $(squeue)"; fails=1; fi
 # compared on the reproducible columns (all but the last two, wall-clock replan times)
-if cmp -s <(cut -d, -f1-19 "$T/cluster/episodes.csv") <(cut -d, -f1-19 "$T/local/episodes.csv") &&
+if cmp -s <(cut -d, -f1-20 "$T/cluster/episodes.csv") <(cut -d, -f1-20 "$T/local/episodes.csv") &&
    [[ -s "$T/cluster/summary.md" ]] && grep -q "experiment merge" "$T/cluster/slurm/merge.sbatch"; then
   echo "ok   3-task array + afterok merge in ${took} s: merged episodes.csv equals the local run's"
 else

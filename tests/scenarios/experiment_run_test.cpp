@@ -166,6 +166,13 @@ TEST(ExperimentPlan, GeneratedLayoutsKeepGapsKeepOutAndAreRepeatable) {
   ASSERT_EQ(p.scenarios.size(), 5u);
   EXPECT_EQ(p.scenarios[0].label, "slalom_L000");
   EXPECT_EQ(planEpisodes(p).size(), 5u * 3);  // every start of the base scenario
+  // the episodes.csv row names the layout (a file's row leaves it empty)
+  const PlannedEpisode third_layout = planEpisodes(p).at(7);  // layout 2, its second start
+  scenarios::EpisodeResult r;
+  const EpisodeRow row = makeEpisodeRow(p, third_layout, r);
+  EXPECT_EQ(row.layout, "L002");
+  EXPECT_EQ(row.scenario, "slalom_L002");
+  EXPECT_EQ(parseEpisodeRow(row.line, "test").layout, "L002");
   for (const PlanScenario& ps : p.scenarios) {
     std::vector<world::PostSpec> obstacles;
     for (const auto& q : ps.scenario.world.posts)
@@ -313,10 +320,10 @@ TEST(ExperimentRun, EpisodeRowHasTheNewMetricsAndRoundTrips) {
   const EpisodeRow row = makeEpisodeRow(plan, e, r);
   EXPECT_EQ(row.line,
             "pf,potential_field,slalom,left,2,stuck,,1.2500,0.0500,0.3123,0,5.125,14.000,0,0.0000,"
-            "4,navigate,,0,2.2500,3.0000");
+            "4,navigate,,0,,2.2500,3.0000");
   EXPECT_EQ(reproducibleColumns(row.line),
             "pf,potential_field,slalom,left,2,stuck,,1.2500,0.0500,0.3123,0,5.125,14.000,0,0.0000,"
-            "4,navigate,,0");
+            "4,navigate,,0,");
   const EpisodeRow back = parseEpisodeRow(row.line, "test");
   EXPECT_EQ(back.line, row.line);
   ASSERT_TRUE(back.mean_clearance_m.has_value());

@@ -32,6 +32,7 @@ struct PlanScenario {
   std::string label;             ///< the name used in outputs (the scenario's `name:`)
   std::string text;              ///< the scenario file's bytes
   scenarios::Scenario scenario;  ///< parsed (fidelity already forced when the plan sets it)
+  std::optional<int> layout;     ///< a generated layout's index (0, 1, ...); empty for a file
 };
 
 /// What an experiment runs.

@@ -45,6 +45,7 @@ struct EpisodeRow {
   std::string behaviour = "navigate";    ///< the task run ("navigate", "dribble")
   std::optional<double> ball_to_goal_m;  ///< dribbling: the ball's final distance to the goal
   int ball_post_contacts = 0;            ///< dribbling: ball-post contacts (apart from contacts)
+  std::string layout;  ///< a generated layout's name ("L000", ...); empty for a scenario file
   /// Median and largest wall time of one planning decision, ms (empty when none). Wall-clock
   /// measurements: the only columns of episodes.csv that differ between two runs.
   std::optional<double> replan_wall_median_ms;
@@ -53,11 +54,11 @@ struct EpisodeRow {
 };
 
 /// Columns of an episodes.csv line.
-inline constexpr std::size_t kEpisodeCsvColumns = 21;
+inline constexpr std::size_t kEpisodeCsvColumns = 22;
 /// The leading columns that are reproducible (the same bytes whatever the worker count,
 /// resumes, shards or machine load); the ones after them (replan_wall_median_ms,
 /// replan_wall_max_ms) are wall-clock measurements.
-inline constexpr std::size_t kEpisodeCsvReproducibleColumns = 19;
+inline constexpr std::size_t kEpisodeCsvReproducibleColumns = 20;
 /// The reproducible part of an episodes.csv line: its first kEpisodeCsvReproducibleColumns
 /// columns (no trailing comma). Equal for every run of the same episode.
 std::string reproducibleColumns(const std::string& line);
@@ -73,7 +74,7 @@ double barnScore(bool reached, double time_to_goal_s, double straight_distance_m
 /// Header line of episodes.csv (no newline): arm, planner, scenario, start, seed, outcome,
 /// time_to_goal_s, path_length_m, min_clearance_m, mean_clearance_m, contacts, time_stuck_s,
 /// sim_time_s, camera_frames, barn_score, replans, behaviour, ball_to_goal_m, ball_post_contacts,
-/// replan_wall_median_ms, replan_wall_max_ms.
+/// layout, replan_wall_median_ms, replan_wall_max_ms.
 const std::string& episodesCsvHeader();
 /// An EpisodeRow from a finished episode (fills `line` too).
 EpisodeRow makeEpisodeRow(const ExperimentPlan& plan, const PlannedEpisode& e,
