@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "turf/agents/balance.hpp"
 #include "turf/agents/fall_detector.hpp"
@@ -197,7 +195,6 @@ Eigen::Vector2d Agent::ballTravel(const perception::GridSnapshotPtr& map, double
   const planning::PlanResult plan = ball_planner_->plan(request);
   telemetry_.plan_wall_s +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
-  telemetry_.ball_path_odom = plan.path_odom;
   if (plan.status == planning::PlanStatus::GoalReached) {
     ball_travel_in_odom_ = travelDirection({}, ball, config_.goal_in_start, 0.0);
   } else if (plan.status == planning::PlanStatus::Ok) {
@@ -212,6 +209,10 @@ Eigen::Vector2d Agent::ballTravel(const perception::GridSnapshotPtr& map, double
       ball_travel_in_odom_ = Eigen::Vector2d(std::cos(heading), std::sin(heading));
     }
   }  // no path, start or goal occupied, timeout: keep the last line of travel
+  return ballTravelInField();
+}
+
+Eigen::Vector2d Agent::ballTravelInField() const {
   return hal::Pose2{0.0, 0.0, config_.start_in_field.heading_rad}.apply(ball_travel_in_odom_);
 }
 
@@ -222,7 +223,6 @@ Eigen::Vector2d Agent::dribbleGoal(double time_s, HeadTarget& head, bool& hold,
   const BallBelief& ball = telemetry_.ball;
   if (!ball.known || ball.age_s > config_.roles.ball_lost_s) {
     telemetry_.play_phase = "search";
-    telemetry_.ball_path_odom.clear();
     hold = true;
     lookAtBall(time_s, head, true);
     return telemetry_.odometry.position();
@@ -232,15 +232,6 @@ Eigen::Vector2d Agent::dribbleGoal(double time_s, HeadTarget& head, bool& hold,
   const DribbleDecision d = decideDribble(config_.dribble, me, ball.in_field, travel, target,
                                           limits_, telemetry_.play_phase == "dribble");
   telemetry_.play_phase = d.phase;
-  if (std::getenv("TURF_DEBUG_DRIBBLE") && telemetry_.ticks % 25 == 0) {
-    std::fprintf(stderr,
-                 "t=%.2f me=(%.2f,%.2f,%.2f) ball=(%.2f,%.2f) age=%.2f travel=(%.2f,%.2f) phase=%s "
-                 "path=%zu cmd=(%.2f,%.2f,%.2f) obst=%d\n",
-                 time_s, me.x_m, me.y_m, me.heading_rad, ball.in_field.x(), ball.in_field.y(),
-                 ball.age_s, travel.x(), travel.y(), d.phase.c_str(),
-                 telemetry_.ball_path_odom.size(), d.command.vx_m_s, d.command.vy_m_s,
-                 d.command.omega_rad_s, telemetry_.obstacles);
-  }
   lookAt(d.look_at_in_field, head);
   if (d.direct) {
     direct = d.command;
@@ -308,8 +299,12 @@ hal::Status Agent::tick() {
   Eigen::Vector2d goal = config_.goal_in_start;
   bool hold = false;
   if (config_.role != Role::None) updateBallBelief(dt_s);
-  const perception::GridSnapshotPtr map =
-      vision_ ? std::make_shared<const perception::GridSnapshot>(vision_->grid()) : nullptr;
+  perception::GridSnapshotPtr snapshot;  // the grid frozen once per tick, when a planner needs it
+  const auto map = [&]() -> const perception::GridSnapshotPtr& {
+    if (!snapshot && vision_)
+      snapshot = std::make_shared<const perception::GridSnapshot>(vision_->grid());
+    return snapshot;
+  };
   std::optional<planning::VelocityCommand> direct;  // dribbling drives some phases itself
   // the game state, when there is one, decides whether it plays, stands or takes its position
   const GameDirective directive =
@@ -321,7 +316,7 @@ hal::Status Agent::tick() {
   bool at_spot = false;                    // READY: at its position
   if (directive.action == GameAction::Play) {
     if (config_.role == Role::Dribbler)
-      goal = dribbleGoal(sensors.time_s, head, hold, map, direct);
+      goal = dribbleGoal(sensors.time_s, head, hold, map(), direct);
     else if (config_.role != Role::None)
       goal = playGoal(sensors.time_s, head, hold, directive.keep_away_m);
   } else {
@@ -354,7 +349,7 @@ hal::Status Agent::tick() {
     request.robot_in_odom = telemetry_.odometry;
     request.goal_in_odom = goal;
     request.time_s = sensors.time_s;
-    request.map = map;
+    request.map = map();
     const auto p0 = std::chrono::steady_clock::now();
     const planning::PlanResult plan = planner_->plan(request);
     const double plan_s =
@@ -373,8 +368,7 @@ hal::Status Agent::tick() {
         plan.status != planning::PlanStatus::GoalReached &&
         (goal - telemetry_.odometry.position()).norm() < kDribbleStepOnto_m) {
       // a point beside the ball near a post lies in the inflation: step onto it directly
-      const Eigen::Vector2d travel =
-          hal::Pose2{0.0, 0.0, config_.start_in_field.heading_rad}.apply(ball_travel_in_odom_);
+      const Eigen::Vector2d travel = ballTravelInField();
       telemetry_.command = stepOnto(poseInField(), config_.start_in_field.apply(goal),
                                     std::atan2(travel.y(), travel.x()), limits_);
     }

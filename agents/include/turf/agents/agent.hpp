@@ -75,8 +75,6 @@ struct AgentTelemetry {
   hal::Pose2 odometry;                     ///< believed pose in the start frame
   planning::VelocityCommand command;       ///< last walk command
   std::vector<Eigen::Vector2d> path_odom;  ///< last planned path (odometry frame)
-  /// Dribbling: the ball's last planned path (odometry frame; empty for reactive planners).
-  std::vector<Eigen::Vector2d> ball_path_odom;
   planning::PlanStatus plan_status = planning::PlanStatus::Ok;  ///< last planner status
   long ticks = 0;                                               ///< ticks run
   long frames = 0;                                              ///< camera frames received
@@ -150,6 +148,7 @@ class Agent {
   void lookAtBall(double time_s, HeadTarget& head, bool search) const;
   void lookAt(const Eigen::Vector2d& point_in_field, HeadTarget& head) const;
   Eigen::Vector2d ballTravel(const perception::GridSnapshotPtr& map, double time_s);
+  Eigen::Vector2d ballTravelInField() const;
   Eigen::Vector2d dribbleGoal(double time_s, HeadTarget& head, bool& hold,
                               const perception::GridSnapshotPtr& map,
                               std::optional<planning::VelocityCommand>& direct);
