@@ -37,7 +37,10 @@ set_target_properties(turf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_
 # Data the program finds beside itself (apps/data_paths.hpp): build tree and install tree.
 configure_file(${PROJECT_SOURCE_DIR}/perception/data/sim_default.lut
   ${PROJECT_BINARY_DIR}/share/turf/sim_default.lut COPYONLY)
+configure_file(${PROJECT_SOURCE_DIR}/perception/data/sim_lighting.lut
+  ${PROJECT_BINARY_DIR}/share/turf/sim_lighting.lut COPYONLY)
 install(TARGETS turf RUNTIME DESTINATION bin)
-install(FILES ${PROJECT_SOURCE_DIR}/perception/data/sim_default.lut DESTINATION share/turf)
+install(FILES ${PROJECT_SOURCE_DIR}/perception/data/sim_default.lut
+  ${PROJECT_SOURCE_DIR}/perception/data/sim_lighting.lut DESTINATION share/turf)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION share/turf/scenarios
   FILES_MATCHING PATTERN "*.yaml" PATTERN "include" EXCLUDE PATTERN "src" EXCLUDE)

@@ -3,6 +3,7 @@ add_library(turf_hal
   src/robot_model.cpp
   src/kinematics.cpp
   src/yuyv.cpp
+  src/lens.cpp
 )
 add_library(turf::hal ALIAS turf_hal)
 target_include_directories(turf_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -84,6 +84,10 @@ set_tests_properties(docs.check PROPERTIES TIMEOUT 300)
 add_test(NAME lut.recipe COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lut_recipe_test.sh
   $<TARGET_FILE:turf> ${PROJECT_SOURCE_DIR})
 set_tests_properties(lut.recipe PROPERTIES TIMEOUT 300)
+# ... and the lighting-robust table from the realistic camera (issue 12 item 2).
+add_test(NAME lut.recipe_lighting COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lut_recipe_test.sh
+  $<TARGET_FILE:turf> ${PROJECT_SOURCE_DIR} lut-recipe-lighting sim_lighting.lut)
+set_tests_properties(lut.recipe_lighting PROPERTIES TIMEOUT 300)
 
 # `turf experiment`: workers, Ctrl-C and resume, refusals, OMPL's log through ompl-demos' parser.
 add_test(NAME cli.experiment COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/experiment_test.sh

@@ -1,5 +1,6 @@
 # turf_world: Bullet world, OSMesa renderer, simulated hal::Robot.
 add_library(turf_world
+  src/camera_effects.cpp
   src/footprint.cpp
   src/humanoid.cpp
   src/mesh.cpp

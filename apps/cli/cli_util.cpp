@@ -54,4 +54,12 @@ void applyFidelityFlag(scenarios::Scenario& scenario, const std::string& text) {
   scenarios::forceFidelity(scenario, *tier);
 }
 
+void applyCameraFlag(scenarios::Scenario& scenario, const std::string& text) {
+  if (text.empty()) return;
+  const std::optional<world::CameraRealismSpec> camera = scenarios::parseCameraPreset(text);
+  if (!camera)
+    throw core::ConfigError("--camera: unknown camera '" + text + "' (known: ideal, realistic)");
+  scenario.world.camera = *camera;
+}
+
 }  // namespace turf::cli

@@ -55,4 +55,13 @@ inline constexpr const char* kFidelityHelp =
 /// Applies a --fidelity value ("" = keep the scenario's); throws core::ConfigError otherwise.
 void applyFidelityFlag(scenarios::Scenario& scenario, const std::string& text);
 
+/// Help text of the --camera flag.
+inline constexpr const char* kCameraHelp =
+    "Head-camera realism of every robot: ideal (flat colours, no noise, pinhole) or realistic "
+    "(shading, noise, exposure and white-balance errors, lens distortion, vignetting, motion "
+    "blur; README \"Scenario format\", camera:). Default: the scenario's";
+
+/// Applies a --camera value ("" = keep the scenario's); throws core::ConfigError otherwise.
+void applyCameraFlag(scenarios::Scenario& scenario, const std::string& text);
+
 }  // namespace turf::cli

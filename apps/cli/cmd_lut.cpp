@@ -470,6 +470,7 @@ std::uint8_t classOfTruth(world::TruthLabel t) {
 
 struct SampleArgs {
   std::string scenario;
+  std::string camera;
   std::string out;
   std::uint64_t seed = 1;
   int poses = 8;
@@ -533,8 +534,9 @@ std::map<world::TruthLabel, std::vector<std::pair<int, int>>> interiorPixels(
 }
 
 void sampleSim(const SampleArgs& a) {
-  const scenarios::Scenario s =
+  scenarios::Scenario s =
       a.scenario.empty() ? scenarios::defaultScenario() : scenarios::loadScenario(a.scenario);
+  applyCameraFlag(s, a.camera);
   std::filesystem::create_directories(a.out);
   std::mt19937_64 rng(a.seed);
   // views: every named start (a match: every robot at its kick-off pose, looking from its own
@@ -689,6 +691,7 @@ void addLutCommands(CLI::App& app) {
       "Example: turf lut sample-sim scenarios/slalom.yaml --out build/lut_training/slalom");
   sample_cmd->add_option("scenario", sa->scenario, "Scenario file. Default: the embedded slalom");
   sample_cmd->add_option("--out", sa->out, "Directory for the frames and clicks.csv")->required();
+  sample_cmd->add_option("--camera", sa->camera, kCameraHelp);
   sample_cmd->add_option("--seed", sa->seed, "Seed of the random views and clicks")
       ->capture_default_str();
   sample_cmd->add_option("--poses", sa->poses, "Random robot poses besides the named starts")

@@ -29,6 +29,7 @@ struct MatchArgs {
   std::string planner;
   std::string lut;
   std::string fidelity;
+  std::string camera;
   std::vector<std::string> params;
   int threads = 1;
   std::vector<std::string> gamecontroller;  // REV [ADDR]
@@ -72,6 +73,7 @@ void run(const MatchArgs& a) {
   if (a.scenario.empty()) throw core::ConfigError("turf match: name a match scenario");
   scenarios::Scenario s = scenarios::loadScenario(a.scenario);
   applyFidelityFlag(s, a.fidelity);
+  applyCameraFlag(s, a.camera);
   if (!s.match) throw core::ConfigError(a.scenario + ": not a match scenario (no 'match' section)");
   scenarios::MatchOptions o;
   o.seed = scenarios::parseSeed(a.seed, "--seed");
@@ -185,6 +187,7 @@ void addMatchCommand(CLI::App& app) {
   cmd->add_option("--planner-param", a->params, "Planner parameter KEY=VALUE, repeatable");
   cmd->add_option("--lut", a->lut, "Colour table file (overrides the scenario's)");
   cmd->add_option("--fidelity", a->fidelity, kFidelityHelp);
+  cmd->add_option("--camera", a->camera, kCameraHelp);
   cmd->add_option("--halves", a->halves, "1 or 2 halves (overrides match.rules.halves)")
       ->check(CLI::Range(1, 2));
   cmd->add_option("--gamecontroller", a->gamecontroller,

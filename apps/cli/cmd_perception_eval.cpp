@@ -15,6 +15,7 @@ namespace {
 struct EvalArgs {
   std::string scenario;
   std::string lut;
+  std::string camera;
   std::vector<std::string> starts;
   std::string seed = "1";
   std::string duration = "20";
@@ -27,7 +28,8 @@ struct EvalArgs {
 };
 
 void evaluate(const EvalArgs& a) {
-  const scenarios::Scenario s = loadScenarioArg(a.scenario);
+  scenarios::Scenario s = loadScenarioArg(a.scenario);
+  applyCameraFlag(s, a.camera);
   apps::PerceptionEvalOptions o;
   o.starts = a.starts;
   o.seed = scenarios::parseSeed(a.seed, "--seed");
@@ -46,6 +48,7 @@ void evaluate(const EvalArgs& a) {
   std::ostringstream command;
   command << "turf perception-eval" << (a.scenario.empty() ? "" : " " + a.scenario);
   if (!a.lut.empty()) command << " --lut " << a.lut;
+  if (!a.camera.empty()) command << " --camera " << a.camera;
   for (const auto& st : a.starts) command << " --start " << st;
   command << " --seed " << o.seed << " --duration " << a.duration << " --planner " << a.planner
           << " --frame-stride " << a.frame_stride;
@@ -73,6 +76,7 @@ void addPerceptionEvalCommands(CLI::App& app) {
       "--duration 30 --out out/perception-eval.md");
   cmd->add_option("scenario", a->scenario, "Scenario file. Default: the embedded slalom");
   cmd->add_option("--lut", a->lut, "Colour table (default: the scenario's, else the shipped one)");
+  cmd->add_option("--camera", a->camera, kCameraHelp);
   cmd->add_option("--start", a->starts, "Named start(s); default: all");
   cmd->add_option("--seed", a->seed, "Seed (world and label noise)")->capture_default_str();
   cmd->add_option("--duration", a->duration, "Simulated seconds per start, 0.1..3600")

@@ -25,6 +25,7 @@ struct RunArgs {
   std::string duration;
   std::string frames_every;
   std::string fidelity;
+  std::string camera;
   std::string behaviour;
   bool save_frames = false;
   bool via_bus = false;
@@ -45,6 +46,7 @@ void run(const RunArgs& a) {
   // everything the user gave is checked before the world is built
   scenarios::Scenario s = loadScenarioArg(a.scenario);
   applyFidelityFlag(s, a.fidelity);
+  applyCameraFlag(s, a.camera);
   scenarios::EpisodeOptions o;
   o.start = a.start;
   scenarios::findStart(s, a.start);
@@ -113,6 +115,7 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--duration", args->duration,
                   "Timeout in simulated seconds, 0.1..3600 (overrides the scenario's)");
   cmd->add_option("--fidelity", args->fidelity, kFidelityHelp);
+  cmd->add_option("--camera", args->camera, kCameraHelp);
   cmd->add_option("--behaviour", args->behaviour, kBehaviourHelp);
   cmd->add_flag("--frames", args->save_frames, "Save camera frames as PNG into DIR/frames/");
   cmd->add_option("--frames-every", args->frames_every,

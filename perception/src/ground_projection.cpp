@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "turf/hal/lens.hpp"
+
 namespace turf::perception {
 
 hal::Pose3 torsoInBody(const TorsoPose& torso) {
@@ -39,8 +41,10 @@ CameraModel cameraModel(const hal::Kinematics& kinematics, double head_pan_rad,
 
 Eigen::Vector3d pixelRayInBody(const CameraModel& camera, double u_px, double v_px) {
   const hal::CameraIntrinsics& k = camera.intrinsics;
-  const Eigen::Vector3d ray_in_camera(1.0, -(u_px - k.cx_px) / k.fx_px,
-                                      -(v_px - k.cy_px) / k.fy_px);
+  // A distorted image's pixel is first moved to where the pinhole camera would see its ray.
+  const Eigen::Vector2d p = hal::undistortPixel(k, u_px, v_px);
+  const Eigen::Vector3d ray_in_camera(1.0, -(p.x() - k.cx_px) / k.fx_px,
+                                      -(p.y() - k.cy_px) / k.fy_px);
   return camera.camera_in_body.linear() * ray_in_camera;
 }
 
@@ -55,7 +59,10 @@ bool projectPixel(const CameraModel& camera, double u_px, double v_px,
   return true;
 }
 
-double horizonRow(const CameraModel& camera, double u_px) {
+namespace {
+
+/// The horizon row of a pinhole camera at pinhole column u_px.
+double pinholeHorizonRow(const CameraModel& camera, double u_px) {
   // ray z = R20 + R21 a + R22 b with a = -(u - cx)/fx, b = -(v - cy)/fy; z = 0 on the horizon
   const hal::CameraIntrinsics& k = camera.intrinsics;
   const Eigen::Matrix3d& r = camera.camera_in_body.linear();
@@ -68,6 +75,27 @@ double horizonRow(const CameraModel& camera, double u_px) {
   const double b = -z0 / dz_db;
   if (dz_db < 0.0) return kInf;  // camera upside down: treat every boundary as out of range
   return k.cy_px - k.fy_px * b;
+}
+
+}  // namespace
+
+double horizonRow(const CameraModel& camera, double u_px) {
+  const hal::CameraIntrinsics& k = camera.intrinsics;
+  if (!hal::distorted(k)) return pinholeHorizonRow(camera, u_px);
+  // Distorted image: find the pinhole column u_p whose horizon point the lens images at column
+  // u_px (fixed-point steps; the lens is close to the identity), then return that point's
+  // distorted row. A horizon far outside the image (beyond 2 focal lengths of the centre, where
+  // the radial model is not valid) is returned as the pinhole row: it is off the image either way.
+  const double limit_px = 2.0 * k.fy_px;
+  double u_p = u_px;
+  for (int i = 0; i < 6; ++i) {
+    const double v_p = pinholeHorizonRow(camera, u_p);
+    if (!std::isfinite(v_p) || std::abs(v_p - k.cy_px) > limit_px) return v_p;
+    u_p += u_px - hal::distortPixel(k, u_p, v_p).x();
+  }
+  const double v_p = pinholeHorizonRow(camera, u_p);
+  if (!std::isfinite(v_p) || std::abs(v_p - k.cy_px) > limit_px) return v_p;
+  return hal::distortPixel(k, u_p, v_p).y();
 }
 
 void applyHorizon(Contour& contour, const CameraModel& camera, const ProjectionParams& params) {

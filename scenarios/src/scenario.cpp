@@ -256,6 +256,26 @@ void readMatch(Reader r, MatchSpec& m, const world::FieldSpec& field) {
   (void)field;
 }
 
+/// `camera: ideal | realistic`, or a map: `preset:` (default ideal) and any switch of
+/// world::cameraRealismParamSchema() over it.
+world::CameraRealismSpec readCamera(Reader& r) {
+  const YAML::Node n = r.take("camera");
+  const std::string where = r.whereOf("camera");
+  const auto presetOrFail = [&](const std::string& name, const std::string& key) {
+    std::optional<world::CameraRealismSpec> c = parseCameraPreset(name);
+    if (!c)
+      throw ConfigError(where + ": unknown camera preset '" + name + "' in " + key +
+                        " (known: ideal, realistic)");
+    return *c;
+  };
+  if (n.IsScalar()) return presetOrFail(n.as<std::string>(), r.pathOf("camera"));
+  Reader c = r.child("camera");
+  world::CameraRealismSpec spec =
+      presetOrFail(c.optional<std::string>("preset", "ideal"), c.pathOf("preset"));
+  readParams(c, world::cameraRealismParamSchema(), spec, {"preset"});
+  return spec;
+}
+
 /// `fidelity: kinematic | dynamic` (architecture.md, "Fidelity tiers").
 world::Fidelity readFidelity(Reader& r) {
   const std::string text = r.optional<std::string>("fidelity", "kinematic");
@@ -440,6 +460,8 @@ Scenario parseRoot(const YAML::Node& root, const std::string& file) {
     readParams(d, world::dynamicsParamSchema(), s.world.dynamics);
   }
   r.accept("dynamics");
+  if (r.has("camera")) s.world.camera = readCamera(r);
+  r.accept("camera");
   const std::vector<YAML::Node> movers = r.sequence("movers");
   if (movers.size() > kMaxMovers)
     r.fail("at most " + std::to_string(kMaxMovers) + " movers", "movers");
@@ -488,6 +510,12 @@ std::optional<world::Fidelity> parseFidelity(const std::string& text) {
 
 const char* toString(world::Fidelity f) {
   return f == world::Fidelity::Dynamic ? "dynamic" : "kinematic";
+}
+
+std::optional<world::CameraRealismSpec> parseCameraPreset(const std::string& name) {
+  if (name == "ideal") return world::CameraRealismSpec{};
+  if (name == "realistic") return world::realisticCamera();
+  return std::nullopt;
 }
 
 const core::ParamSchema<EpisodeLimits>& episodeParamSchema() {

@@ -5,8 +5,23 @@
 #include <charconv>
 #include <filesystem>
 #include <sstream>
+#include <system_error>
 
 namespace turf::scenarios {
+namespace {
+
+/// The shipped table for a scenario's camera: the default one for an ideal camera; under camera
+/// realism the lighting-robust table shipped beside it (sim_lighting.lut, trained across the
+/// lighting range; perception/data/README.md) when it is there.
+std::string shippedTableFor(const Scenario& scenario, const std::string& default_lut_path) {
+  if (scenario.world.camera.ideal() || default_lut_path.empty()) return default_lut_path;
+  std::error_code ec;
+  const std::filesystem::path lighting =
+      std::filesystem::path(default_lut_path).parent_path() / kLightingTableFile;
+  return std::filesystem::is_regular_file(lighting, ec) ? lighting.string() : default_lut_path;
+}
+
+}  // namespace
 
 std::string startName(const Scenario& scenario, const std::string& name) {
   return name.empty() ? scenario.default_start : name;
@@ -50,7 +65,7 @@ agents::AgentConfig makeAgentConfig(const Scenario& scenario, const hal::Pose2& 
   entry.check(c.planner_params);
   if (o.vision_enabled) c.vision.enabled = *o.vision_enabled;
   if (o.lut_path) c.vision.lut_path = *o.lut_path;
-  if (c.vision.lut_path.empty()) c.vision.lut_path = o.default_lut_path;
+  if (c.vision.lut_path.empty()) c.vision.lut_path = shippedTableFor(scenario, o.default_lut_path);
   if (c.vision.enabled && c.vision.lut_path.empty())
     throw ConfigError(scenario.source +
                       ": no colour table: set agent.vision.lut, or give --lut, or install turf "

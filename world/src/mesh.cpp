@@ -1,5 +1,5 @@
 // Triangle mesh primitives (box, cylinder, UV sphere, ground rectangles and rings) with
-// per-vertex Lambert shading: colour = base * (ambient + diffuse * max(0, n . l)), fixed l.
+// per-vertex Lambert shading: colour = base * (ambient + sum of w_i max(0, n . l_i)).
 #include "mesh.hpp"
 
 #include <algorithm>
@@ -11,15 +11,24 @@ namespace {
 
 using Eigen::Vector3d;
 
-constexpr double kAmbient = 0.75;
-constexpr double kDiffuse = 0.25;
+}  // namespace
 
-/// Direction towards the light (high, a little from the front-left of the field).
-Vector3d lightDirection() {
-  return Vector3d(0.3, 0.2, 1.0).normalized();
+const Lighting& idealLighting() {
+  // one light high, a little from the front-left of the field
+  static const Lighting l{0.75, {{Vector3d(0.3, 0.2, 1.0).normalized(), 0.25}}};
+  return l;
 }
 
-}  // namespace
+const Lighting& realisticLighting() {
+  // key light from the front left at about 55 deg elevation, a fill light opposite it and a
+  // low rim light from the left: a horizontal surface gets about 1.0 (as under the ideal
+  // lighting), a vertical one between 0.35 and 0.75 depending on its facing
+  static const Lighting l{0.35,
+                          {{Vector3d(0.5, 0.3, 0.8).normalized(), 0.5},
+                           {Vector3d(-0.6, -0.4, 0.7).normalized(), 0.3},
+                           {Vector3d(0.0, 0.9, 0.4).normalized(), 0.15}}};
+  return l;
+}
 
 std::array<std::uint8_t, 4> labelColour(TruthLabel label) {
   return {static_cast<std::uint8_t>(32 * static_cast<int>(label)), 0, 0, 255};
@@ -30,8 +39,11 @@ TruthLabel labelFromRed(std::uint8_t red) {
   return l > static_cast<int>(TruthLabel::Robot) ? TruthLabel::Unknown : static_cast<TruthLabel>(l);
 }
 
-std::array<std::uint8_t, 4> shade(const Rgb& rgb, const Vector3d& normal) {
-  const double k = kAmbient + kDiffuse * std::max(0.0, normal.dot(lightDirection()));
+std::array<std::uint8_t, 4> shade(const Rgb& rgb, const Vector3d& normal,
+                                  const Lighting& lighting) {
+  double k = lighting.ambient;
+  for (const DirectionalLight& l : lighting.lights)
+    k += l.intensity * std::max(0.0, normal.dot(l.towards_light));
   std::array<std::uint8_t, 4> out{0, 0, 0, 255};
   for (int i = 0; i < 3; ++i) {
     out[i] = static_cast<std::uint8_t>(std::clamp(std::lround(rgb[i] * k), 0L, 255L));
@@ -41,7 +53,7 @@ std::array<std::uint8_t, 4> shade(const Rgb& rgb, const Vector3d& normal) {
 
 void MeshBuilder::push(const Vector3d& p, const Vector3d& n, const Material& m) {
   out_.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
-                  shade(m.rgb, n), labelColour(m.label)});
+                  shade(m.rgb, n, lighting_), labelColour(m.label)});
 }
 
 void MeshBuilder::triangle(const Vector3d& a, const Vector3d& b, const Vector3d& c,

@@ -9,7 +9,7 @@
 namespace turf::world::detail {
 
 /// What a random stream is used for (part of its seed).
-enum class RngPurpose : std::uint64_t { JointNoise = 1, ImuNoise = 2 };
+enum class RngPurpose : std::uint64_t { JointNoise = 1, ImuNoise = 2, CameraRealism = 10 };
 
 /// SplitMix64 finaliser: a bijective 64-bit mix.
 inline std::uint64_t splitMix64(std::uint64_t x) {

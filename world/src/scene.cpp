@@ -102,8 +102,8 @@ std::vector<StaticSolid> staticSolids(const WorldSpec& spec) {
   return out;
 }
 
-void buildGround(const FieldSpec& f, std::vector<Vertex>& out) {
-  MeshBuilder mb(out);
+void buildGround(const FieldSpec& f, std::vector<Vertex>& out, const Lighting& lighting) {
+  MeshBuilder mb(out, lighting);
   const hal::Pose3 field = fieldInScenario(f);
   const Material carpet{f.carpet_rgb, TruthLabel::Field};
   const Material white{f.line_rgb, TruthLabel::Line};
@@ -120,8 +120,9 @@ void buildGround(const FieldSpec& f, std::vector<Vertex>& out) {
   addGoalEnd(mb, field, f, 1.0, white);
 }
 
-void buildSolids(const std::vector<StaticSolid>& solids, std::vector<Vertex>& out) {
-  MeshBuilder mb(out);
+void buildSolids(const std::vector<StaticSolid>& solids, std::vector<Vertex>& out,
+                 const Lighting& lighting) {
+  MeshBuilder mb(out, lighting);
   for (const StaticSolid& s : solids) {
     if (s.shape == StaticSolid::Shape::Cylinder) {
       mb.cylinder(s.pose, s.radius_m, s.half_length_m, kCylinderSegments, s.material);

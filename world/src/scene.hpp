@@ -32,9 +32,11 @@ hal::Pose3 fieldInScenario(const FieldSpec& field);
 /// All static solids: posts first (in spec order), then the soccer goals' posts and crossbars.
 std::vector<StaticSolid> staticSolids(const WorldSpec& spec);
 /// Appends the ground layer (carpet, then the lines on top, in painter's order).
-void buildGround(const FieldSpec& field, std::vector<Vertex>& out);
+void buildGround(const FieldSpec& field, std::vector<Vertex>& out,
+                 const Lighting& lighting = idealLighting());
 /// Appends the meshes of static solids.
-void buildSolids(const std::vector<StaticSolid>& solids, std::vector<Vertex>& out);
+void buildSolids(const std::vector<StaticSolid>& solids, std::vector<Vertex>& out,
+                 const Lighting& lighting = idealLighting());
 
 /// Cylinder tessellation used everywhere.
 inline constexpr int kCylinderSegments = 16;

@@ -10,16 +10,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
+#include "camera_effects.hpp"
 #include "dynamic_humanoid.hpp"
 #include "footprint.hpp"
 #include "humanoid.hpp"
 #include "mesh.hpp"
 #include "physics.hpp"
 #include "renderer.hpp"
+#include "rng.hpp"
 #include "scene.hpp"
 #include "sim_robot.hpp"
 #include "turf/hal/yuyv.hpp"
@@ -135,12 +138,18 @@ struct World::Impl {
   std::vector<std::uint8_t> rgb_scratch;
   detail::YuyvPacker yuyv_packer;
   WorldStageTimes stage_times;
+  const detail::Lighting* lighting = &detail::idealLighting();
+  /// Camera realism per robot; empty for an ideal camera (the frames are then exactly the
+  /// renders in YUYV).
+  std::vector<std::unique_ptr<detail::CameraEffects>> effects;
 
   Impl(const WorldSpec& s, std::uint64_t world_seed) : spec(s), seed(world_seed) {
     if (spec.robots.empty()) throw std::invalid_argument("turf::world: a world needs a robot");
     if (!(spec.physics.control_dt_s > 0.0))
       throw std::invalid_argument("turf::world: control_dt_s must be > 0");
     validate(spec.dynamics);
+    detail::validate(spec.camera);
+    if (spec.camera.shading) lighting = &detail::realisticLighting();
     substeps = substepsPerTick(spec);
     solids = detail::staticSolids(spec);
     const hal::Kinematics kin(spec.model.body);
@@ -168,8 +177,15 @@ struct World::Impl {
     physics = std::make_unique<detail::Physics>(spec, solids, extents, links, dynamic);
     renderer =
         std::make_unique<detail::Renderer>(spec.model.camera.width, spec.model.camera.height);
-    detail::buildGround(spec.field, ground_mesh);
-    detail::buildSolids(solids, solid_mesh);
+    detail::buildGround(spec.field, ground_mesh, *lighting);
+    detail::buildSolids(solids, solid_mesh, *lighting);
+    if (!spec.camera.ideal()) {
+      for (int i = 0; i < static_cast<int>(spec.robots.size()); ++i) {
+        effects.push_back(std::make_unique<detail::CameraEffects>(
+            spec.camera, spec.model.camera,
+            detail::streamSeed(seed, i, detail::RngPurpose::CameraRealism)));
+      }
+    }
     for (const detail::StaticSolid& sol : solids) {
       if (sol.shape != detail::StaticSolid::Shape::Cylinder) continue;
       if (sol.pose.linear().col(2).z() < 0.99) continue;  // a crossbar, not a post
@@ -188,7 +204,7 @@ struct World::Impl {
     if (dynamic_tick == tick) return;
     dynamic_tick = tick;
     dynamic_mesh.clear();
-    detail::MeshBuilder mb(dynamic_mesh);
+    detail::MeshBuilder mb(dynamic_mesh, *lighting);
     if (spec.ball.present) {
       mb.sphere(physics->ballPosition(), spec.ball.radius_m, kBallSlices, kBallStacks,
                 {spec.ball.rgb, TruthLabel::Ball});
@@ -221,10 +237,38 @@ struct World::Impl {
     return scene;
   }
 
-  /// Renders robot i's camera (its own head skipped) into rgb_scratch.
+  /// Intrinsics robot i's camera is rendered with (wider than the image under a barrel lens).
+  const hal::CameraIntrinsics& renderIntrinsics(int i) const {
+    return effects.empty() ? spec.model.camera.intrinsics : effects[i]->renderIntrinsics();
+  }
+
+  /// Renders robot i's camera (its own head skipped) into rgb_scratch (top row first), with
+  /// the camera realism of a saved frame (CameraEffects::preview) or the truth's lens remap.
   void renderInto(int i, detail::RenderMode mode) {
-    renderer->render(sceneFor(i), bodies[i]->cameraInWorld(), spec.model.camera.intrinsics, mode,
-                     rgb_scratch);
+    if (effects.empty()) {
+      renderer->render(sceneFor(i), bodies[i]->cameraInWorld(), spec.model.camera.intrinsics, mode,
+                       rgb_scratch);
+      return;
+    }
+    const hal::CameraSpec& cam = spec.model.camera;
+    const std::uint8_t* rgba =
+        renderer->renderRgba(sceneFor(i), bodies[i]->cameraInWorld(), renderIntrinsics(i), mode);
+    if (mode == detail::RenderMode::Shaded) {
+      hal::CameraFrame frame;
+      frame.width = cam.width;
+      frame.height = cam.height;
+      frame.yuyv = effects[i]->preview(rgba, yuyv_packer);
+      rgb_scratch = hal::yuyvToRgb(frame);
+      return;
+    }
+    const std::vector<std::uint8_t> truth = effects[i]->remap(rgba);
+    rgb_scratch.resize(static_cast<std::size_t>(cam.width) * cam.height * 3);
+    for (int row = 0; row < cam.height; ++row) {
+      const std::uint8_t* src =
+          truth.data() + static_cast<std::size_t>(cam.height - 1 - row) * cam.width * 4;
+      std::uint8_t* dst = rgb_scratch.data() + static_cast<std::size_t>(row) * cam.width * 3;
+      for (int col = 0; col < cam.width; ++col) std::memcpy(dst + 3 * col, src + 4 * col, 3);
+    }
   }
 
   void renderDueCameras() {
@@ -235,13 +279,19 @@ struct World::Impl {
     const hal::CameraSpec& cam = spec.model.camera;
     for (int i = 0; i < static_cast<int>(robots.size()); ++i) {
       if (!robots[i]->active()) continue;
-      const std::uint8_t* rgba = renderer->renderRgba(sceneFor(i), bodies[i]->cameraInWorld(),
-                                                      cam.intrinsics, detail::RenderMode::Shaded);
+      const hal::Pose3 camera = bodies[i]->cameraInWorld();
+      const std::uint8_t* rgba = renderer->renderRgba(sceneFor(i), camera, renderIntrinsics(i),
+                                                      detail::RenderMode::Shaded);
       hal::CameraFrame frame;
       frame.width = cam.width;
       frame.height = cam.height;
-      frame.yuyv = yuyv_packer.packRgbaBottomUp(rgba, cam.width, cam.height);
-      frame.intrinsics = cam.intrinsics;
+      if (effects.empty()) {
+        frame.yuyv = yuyv_packer.packRgbaBottomUp(rgba, cam.width, cam.height);
+        frame.intrinsics = cam.intrinsics;
+      } else {
+        frame.yuyv = effects[i]->expose(rgba, time(), camera, yuyv_packer);
+        frame.intrinsics = effects[i]->imageIntrinsics();
+      }
       frame.stamp_s = time();
       robots[i]->deliverFrame(std::move(frame));
       ++stage_times.frames;

@@ -81,6 +81,48 @@ const core::ParamSchema<DynamicsSpec>& dynamicsParamSchema() {
   return s;
 }
 
+CameraRealismSpec realisticCamera() {
+  CameraRealismSpec c;
+  c.shading = true;
+  c.noise_std = 3.0;
+  c.exposure_std = 0.15;
+  c.white_balance_std = 0.05;
+  c.exposure_drift_std = 0.08;
+  c.exposure_drift_period_s = 8.0;
+  c.distortion_k1 = -0.12;
+  c.distortion_k2 = 0.02;
+  c.vignetting = 0.3;
+  c.motion_blur_exposure_s = 1.0 / 60.0;
+  return c;
+}
+
+const core::ParamSchema<CameraRealismSpec>& cameraRealismParamSchema() {
+  static const core::ParamSchema<CameraRealismSpec> s = [] {
+    using C = CameraRealismSpec;
+    core::ParamSchema<C> p;
+    p.flag("shading", &C::shading, "three lights and low ambient: posts and robots show gradients")
+        .real("noise_std", &C::noise_std, "levels", 0.0, 20.0,
+              "per-pixel sensor noise, standard deviation in 8-bit levels")
+        .real("exposure_std", &C::exposure_std, "", 0.0, 0.5,
+              "per-episode exposure error, standard deviation of the log gain")
+        .real("white_balance_std", &C::white_balance_std, "", 0.0, 0.3,
+              "per-episode red and blue gain error, standard deviation")
+        .real("exposure_drift_std", &C::exposure_drift_std, "", 0.0, 0.3,
+              "slow auto-exposure wander, standard deviation of the log gain")
+        .real("exposure_drift_period_s", &C::exposure_drift_period_s, "s", 0.1, 1000.0,
+              "correlation time of the auto-exposure wander")
+        .real("distortion_k1", &C::distortion_k1, "", -0.4, 0.4,
+              "radial lens distortion k1 (negative: barrel), undistorted by perception")
+        .real("distortion_k2", &C::distortion_k2, "", -0.2, 0.2, "radial lens distortion k2")
+        .real("vignetting", &C::vignetting, "", 0.0, 0.6,
+              "fraction of brightness lost in the image corners")
+        .real("motion_blur_exposure_s", &C::motion_blur_exposure_s, "s", 0.0, 0.05,
+              "exposure time that smears the image while the camera turns (0: no blur)");
+    return p;
+  }();
+  return s;
+}
+
 const core::ParamSchema<PhysicsSpec>& physicsParamSchema() {
   static const core::ParamSchema<PhysicsSpec> s = [] {
     using P = PhysicsSpec;

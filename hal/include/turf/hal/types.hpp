@@ -73,12 +73,16 @@ struct ImuSample {
   bool valid = false;      ///< false when the robot has no IMU reading this cycle
 };
 
-/// Pinhole intrinsics of a camera image, in pixels of that image.
+/// Pinhole intrinsics of a camera image, in pixels of that image, with radial lens distortion
+/// (OpenCV / Brown model, radial terms only: a normalised point (x, y) at r^2 = x^2 + y^2 is
+/// imaged at (x, y) * (1 + k1 r^2 + k2 r^4); k1 = k2 = 0 is an ideal pinhole; hal/lens.hpp).
 struct CameraIntrinsics {
   double fx_px = 266.5;  ///< focal length along image columns
   double fy_px = 266.5;  ///< focal length along image rows
   double cx_px = 159.5;  ///< principal point column
   double cy_px = 119.5;  ///< principal point row
+  double k1 = 0.0;       ///< radial distortion, r^2 term (negative: barrel)
+  double k2 = 0.0;       ///< radial distortion, r^4 term
 };
 
 /// One camera image as a V4L2 camera delivers it: packed YUYV 4:2:2 (Y0 U Y1 V per 2 pixels).

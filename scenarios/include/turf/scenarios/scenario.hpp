@@ -94,6 +94,10 @@ Scenario defaultScenario();
 /// Text of the embedded default scenario.
 const std::string& defaultScenarioText();
 
+/// A camera realism preset by name: "ideal" (all off) or "realistic" (world::realisticCamera());
+/// empty for any other text.
+std::optional<world::CameraRealismSpec> parseCameraPreset(const std::string& name);
+
 /// "kinematic" or "dynamic" as a tier; empty for any other text.
 std::optional<world::Fidelity> parseFidelity(const std::string& text);
 /// The scenario word of a tier ("kinematic", "dynamic").

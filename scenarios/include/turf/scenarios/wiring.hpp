@@ -14,6 +14,9 @@
 
 namespace turf::scenarios {
 
+/// File name of the lighting-robust shipped colour table (beside the default one).
+inline constexpr const char* kLightingTableFile = "sim_lighting.lut";
+
 /// What a command may change in every agent of a run.
 struct AgentOverrides {
   /// Replaces the scenario's planner; the scenario's planner_params are dropped when the name
@@ -24,7 +27,9 @@ struct AgentOverrides {
   /// Colour table to use instead of the scenario's.
   std::optional<std::string> lut_path;
   /// Colour table when neither the scenario nor the overrides name one (the application finds
-  /// the shipped table next to the program; see apps/data_paths.hpp).
+  /// the shipped table next to the program; see apps/data_paths.hpp). Under camera realism
+  /// (a scenario camera that is not ideal) the agent takes kLightingTableFile from the same
+  /// directory instead, when it is there.
   std::string default_lut_path;
   /// Forces vision on or off.
   std::optional<bool> vision_enabled;

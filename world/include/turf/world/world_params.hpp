@@ -16,6 +16,8 @@ const core::ParamSchema<PostSpec>& postParamSchema();
 const core::ParamSchema<BallSpec>& ballSpecParamSchema();
 /// `dynamics:` (the dynamic tier's physical parameters; ranges as World checks them).
 const core::ParamSchema<DynamicsSpec>& dynamicsParamSchema();
+/// `camera:` (the head-camera realism switches; ranges as World checks them).
+const core::ParamSchema<CameraRealismSpec>& cameraRealismParamSchema();
 /// `physics:` (control_dt_s, substeps, noise, servo speed scale).
 const core::ParamSchema<PhysicsSpec>& physicsParamSchema();
 

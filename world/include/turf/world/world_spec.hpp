@@ -109,6 +109,38 @@ struct DynamicsSpec {
                                        ///< is a physics error, m, (0, 1e4]
 };
 
+/// How far a rendered head camera is from an ideal one (issue 12 item 1). All off (the default,
+/// a scenario's `camera: ideal`): one fixed light with high ambient, no noise, exact exposure, a
+/// pinhole lens, no blur, so the image has the few flat colours of the scene. The world
+/// constructor refuses a value outside its range with std::invalid_argument naming
+/// "camera.<field>" (the scenario loader checks the same ranges first, with file:line).
+struct CameraRealismSpec {
+  bool shading = false;             ///< three lights and low ambient: gradients on posts, robots
+  double noise_std = 0.0;           ///< per-pixel sensor noise, std dev in 8-bit levels, [0, 20]
+  double exposure_std = 0.0;        ///< per-episode exposure error, std dev of log gain, [0, 0.5]
+  double white_balance_std = 0.0;   ///< per-episode red / blue gain error, std dev, [0, 0.3]
+  double exposure_drift_std = 0.0;  ///< slow auto-exposure wander, std dev of log gain, [0, 0.3]
+  double exposure_drift_period_s = 8.0;  ///< correlation time of that wander, s, [0.1, 1000]
+  double distortion_k1 = 0.0;  ///< radial lens distortion k1 (negative: barrel), [-0.4, 0.4]
+  double distortion_k2 = 0.0;  ///< radial lens distortion k2, [-0.2, 0.2]
+  double vignetting = 0.0;     ///< brightness lost in the image corners, fraction, [0, 0.6]
+  double motion_blur_exposure_s = 0.0;  ///< exposure time smearing the image while the head or
+                                        ///< body turns, s, [0, 0.05] (0: no blur)
+  /// True when every switch is off (an ideal camera).
+  bool ideal() const {
+    return !shading && noise_std == 0.0 && exposure_std == 0.0 && white_balance_std == 0.0 &&
+           exposure_drift_std == 0.0 && distortion_k1 == 0.0 && distortion_k2 == 0.0 &&
+           vignetting == 0.0 && motion_blur_exposure_s == 0.0;
+  }
+};
+
+/// The `camera: realistic` preset: a DARwIn-OP-class webcam (Logitech C905 class, 320x240 at
+/// 30 fps) under hall lighting. The values are documented choices, not a calibration of one
+/// camera (README "Scenario format", docs/realism.md): noise 3 levels, exposure +-15 % per
+/// episode with an 8 %-wander over 8 s, white balance +-5 %, barrel distortion k1 = -0.12,
+/// k2 = 0.02, 30 % corner vignetting, 1/60 s exposure for motion blur, three lights.
+CameraRealismSpec realisticCamera();
+
 /// Everything a World is built from.
 struct WorldSpec {
   FieldSpec field;                               ///< the carpet and its lines
@@ -117,6 +149,7 @@ struct WorldSpec {
   std::vector<RobotSpec> robots;                 ///< humanoids, at least one
   PhysicsSpec physics;                           ///< step sizes and noise
   DynamicsSpec dynamics;                         ///< physical parameters of dynamic robots
+  CameraRealismSpec camera;                      ///< head-camera realism (all off: ideal)
   hal::RobotModel model = hal::darwinOpModel();  ///< the robot model of every humanoid
 };
 
