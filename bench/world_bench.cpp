@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "turf/hal/yuyv.hpp"
 #include "turf/world/world.hpp"
@@ -81,6 +82,75 @@ void BM_WorldFrameThroughHal(benchmark::State& state) {
   for (auto _ : state) tick(w, k++);
 }
 BENCHMARK(BM_WorldFrameThroughHal)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Camera realism switches of BM_WorldFrameRealism, by benchmark argument.
+const char* const kRealismNames[] = {"ideal",      "shading",    "noise",       "exposure",
+                                     "distortion", "vignetting", "motion_blur", "all"};
+
+world::CameraRealismSpec realismArm(int arm) {
+  const world::CameraRealismSpec all = world::realisticCamera();
+  world::CameraRealismSpec c;  // ideal
+  switch (arm) {
+    case 1: c.shading = true; break;
+    case 2: c.noise_std = all.noise_std; break;
+    case 3:
+      c.exposure_std = all.exposure_std;
+      c.white_balance_std = all.white_balance_std;
+      c.exposure_drift_std = all.exposure_drift_std;
+      break;
+    case 4:
+      c.distortion_k1 = all.distortion_k1;
+      c.distortion_k2 = all.distortion_k2;
+      break;
+    case 5: c.vignetting = all.vignetting; break;
+    case 6: c.motion_blur_exposure_s = all.motion_blur_exposure_s; break;
+    case 7: c = all; break;
+    default: break;
+  }
+  return c;
+}
+
+void BM_WorldFrameRealism(benchmark::State& state) {
+  // Issue 12's speed target: the camera's cost per frame (render + read-back + realism + YUYV,
+  // the world's render stage) with each realism switch alone and all on, against the ideal
+  // camera measured in the same run (argument 0 of each head motion runs first). A frame is due
+  // every tick; the head pans (second argument 1: motion blur has work to do) or holds still
+  // (0: the camera moves only with the walk's sway).
+  static double ideal_ms[2] = {0.0, 0.0};
+  const int arm = static_cast<int>(state.range(0));
+  const int pan = static_cast<int>(state.range(1));
+  world::WorldSpec spec = benchSpec(1);
+  spec.model.camera.frame_rate_hz = 100.0;
+  spec.camera = realismArm(arm);
+  world::World w(spec, 1);
+  w.robot(0).activate();
+  int k = 0;
+  const auto step = [&] {
+    if (pan == 1) {
+      tick(w, k++);
+    } else {
+      w.robot(0).read();
+      w.robot(0).write(sway(w.spec().model, 0));
+      w.step();
+    }
+  };
+  for (int i = 0; i < 20; ++i) step();  // warm up: blur needs a previous frame
+  const world::WorldStageTimes before = w.stageTimes();
+  for (auto _ : state) step();
+  const world::WorldStageTimes& after = w.stageTimes();
+  const double frames = static_cast<double>(after.frames - before.frames);
+  const double ms = frames > 0 ? 1e3 * (after.render_s - before.render_s) / frames : 0.0;
+  if (arm == 0) ideal_ms[pan] = ms;
+  state.counters["camera_ms"] = ms;
+  if (ideal_ms[pan] > 0.0) state.counters["x_ideal"] = ms / ideal_ms[pan];
+  state.SetLabel(std::string(kRealismNames[arm]) + (pan == 1 ? ", head panning" : ", head still"));
+}
+BENCHMARK(BM_WorldFrameRealism)
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 7, 1), {1}})
+    ->Args({0, 0})
+    ->Args({7, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_WorldPhysicsStep(benchmark::State& state) {
   // Robots not activated: their cameras are not rendered, everything else runs.

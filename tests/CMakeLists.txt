@@ -51,6 +51,7 @@ set(TURF_TEST_SOURCES
   world/world_determinism_test.cpp
   world/world_kinematic_test.cpp
   world/world_render_test.cpp
+  world/camera_realism_test.cpp
   world/world_walk_odometry_test.cpp
 )
 # Guard: a test file that exists but is not listed would silently never run.

@@ -59,6 +59,11 @@ head -c 1000 /dev/zero > "$work/short.lut"
 printf '%sagent:\n  vision: {lut: short.lut}\n' "$minimal" > "$work/bad_lut.yaml"
 printf '%sepisode:\n  duration_s: 1e9\n' "$minimal" > "$work/long.yaml"
 printf '%sfidelity: dynamic\ndynamics: {mass_scale: -2}\n' "$minimal" > "$work/neg_mass.yaml"
+printf '%scamera: fisheye\n' "$minimal" > "$work/cam_preset.yaml"
+printf '%scamera:\n  preset: realistic\n  noise_std: 50\n' "$minimal" > "$work/cam_noise.yaml"
+printf '%scamera:\n  exposure_std: -0.1\n' "$minimal" > "$work/cam_exposure.yaml"
+printf '%scamera:\n  flare: 0.2\n' "$minimal" > "$work/cam_key.yaml"
+printf '%scamera:\n  distortion_k1: -0.9\n' "$minimal" > "$work/cam_k1.yaml"
 printf '%sbehaviour: dribble\n' "$minimal" > "$work/dribble_no_ball.yaml"
 printf 'name: t\ngoal: [3, 0]\nstarts:\n  a: {at: [0, 0], ball: [0.3, 0, 1]}\nball: {at: [0.3, 0]}\n' > "$work/start_ball.yaml"
 touch "$work/a_file"
@@ -96,6 +101,12 @@ expect_refusal "--behaviour without ball" "needs a ball" -- run --behaviour drib
 expect_refusal "dribble without a ball"   "dribble_no_ball.yaml:5:" "dribbling needs a ball" -- run "$work/dribble_no_ball.yaml"
 expect_refusal "start ball of 3 numbers"  "start_ball.yaml:4:" "starts.a.ball" -- run "$work/start_ball.yaml"
 expect_refusal "negative mass (dynamic)"  "neg_mass.yaml:6:" "dynamics.mass_scale" -- run "$work/neg_mass.yaml"
+expect_refusal "unknown camera preset"    "cam_preset.yaml:5:" "fisheye" "ideal, realistic" -- run "$work/cam_preset.yaml"
+expect_refusal "camera noise too large"   "cam_noise.yaml:7:" "camera.noise_std" -- run "$work/cam_noise.yaml"
+expect_refusal "negative camera exposure" "cam_exposure.yaml:6:" "camera.exposure_std" -- run "$work/cam_exposure.yaml"
+expect_refusal "unknown camera key"       "cam_key.yaml:6:" "camera.flare" -- run "$work/cam_key.yaml"
+expect_refusal "lens distortion too large" "cam_k1.yaml:6:" "camera.distortion_k1" -- run "$work/cam_k1.yaml"
+expect_refusal "unknown --camera"         "--camera" "fisheye" -- run --camera fisheye
 expect_refusal "--frames-every alone"     "--frames-every" "--frames" -- run --frames-every 2
 expect_refusal "unknown start"            "no start named 'nowhere'" "center" -- run --start nowhere
 expect_refusal "bad flag"                 "--bogus" -- run --bogus

@@ -17,31 +17,53 @@ constexpr int kNoiseBits = 18;
 constexpr std::uint32_t kNoiseMask = (1u << kNoiseBits) - 1u;
 constexpr int kMaxBlurRadius_px = 15;
 
+// The per-byte passes are compiled twice, for AVX2 and for the baseline x86-64, and the loader
+// picks the one the CPU runs (GCC function multi-versioning); both give the same bytes.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define TURF_PIXEL_LOOP __attribute__((target_clones("avx2", "default")))
+#else
+#define TURF_PIXEL_LOOP
+#endif
+
+/// YUYV bytes: out = clamp(c + (in - c) * gain / 256 + noise), c = 0 for Y (even bytes) and
+/// 128 for U, V (odd bytes), gain <= 256, over n bytes (n even). Written as (in * gain) / 256 -
+/// c * gain / 256 + c, so every term fits 16 bits (the vectoriser then uses 16-bit lanes).
+TURF_PIXEL_LOOP void scaleAndAdd(std::uint8_t* p, const std::uint16_t* gain_q8,
+                                 const std::int8_t* noise, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint16_t scaled = static_cast<std::uint16_t>(p[i] * gain_q8[i] + 128u) >> 8;
+    const std::int16_t chroma = static_cast<std::int16_t>(i & 1u);
+    const std::int16_t v = static_cast<std::int16_t>(scaled + chroma * (128 - (gain_q8[i] >> 1)) +
+                                                     noise[i]);
+    p[i] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+  }
+}
+
+/// out[u] = round((prefix[u + n] - prefix[u]) / n) for u < count: a box of n samples from
+/// running sums, via a Q16 reciprocal.
+TURF_PIXEL_LOOP void boxFromPrefix(int* out, const int* prefix, int n, int inv_q16,
+                                   std::size_t count) {
+  for (std::size_t u = 0; u < count; ++u)
+    out[u] = ((prefix[u + n] - prefix[u]) * inv_q16 + 32768) >> 16;
+}
+
+/// sum[b] += add[b] - sub[b] over n bytes.
+TURF_PIXEL_LOOP void slideSums(int* sum, const std::uint8_t* add, const std::uint8_t* sub,
+                               std::size_t n) {
+  for (std::size_t b = 0; b < n; ++b) sum[b] += add[b] - sub[b];
+}
+
+/// out[b] = round(sum[b] / n) for a box of n rows, via a Q16 reciprocal.
+TURF_PIXEL_LOOP void averageSums(std::uint8_t* out, const int* sum, int inv_q16, std::size_t n) {
+  for (std::size_t b = 0; b < n; ++b)
+    out[b] = static_cast<std::uint8_t>((sum[b] * inv_q16 + 32768) >> 16);
+}
+
 void checkRange(const char* field, double value, double lo, double hi) {
   if (!(std::isfinite(value) && value >= lo && value <= hi)) {
     throw std::invalid_argument(std::string("turf::world: camera.") + field + " = " +
                                 std::to_string(value) + " is out of range [" + std::to_string(lo) +
                                 ", " + std::to_string(hi) + "]");
-  }
-}
-
-std::uint8_t clampByte(int v) {
-  return static_cast<std::uint8_t>(std::clamp(v, 0, 255));
-}
-
-/// Box blur of n samples spaced `stride` bytes apart, in place; edges repeat the end sample.
-void boxBlur(std::uint8_t* data, int n, std::ptrdiff_t stride, int radius,
-             std::vector<int>& scratch) {
-  if (n < 2 || radius < 1) return;
-  scratch.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) scratch[i] = data[i * stride];
-  const auto at = [&](int i) { return scratch[std::clamp(i, 0, n - 1)]; };
-  int sum = 0;
-  for (int i = -radius; i <= radius; ++i) sum += at(i);
-  const int width = 2 * radius + 1;
-  for (int i = 0; i < n; ++i) {
-    data[i * stride] = static_cast<std::uint8_t>((sum + width / 2) / width);
-    sum += at(i + radius + 1) - at(i - radius);
   }
 }
 
@@ -115,140 +137,151 @@ void CameraEffects::buildRemap() {
 }
 
 void CameraEffects::buildVignette() {
+  const std::size_t bytes = static_cast<std::size_t>(width_) * height_ * 2;
+  vignette_q8_.assign(bytes, 256);
   if (spec_.vignetting == 0.0) return;
   const double corner2 = image_k_.cx_px * image_k_.cx_px + image_k_.cy_px * image_k_.cy_px;
-  vignette_q12_.resize(static_cast<std::size_t>(width_) * height_ * 2);
   for (int v = 0; v < height_; ++v) {
     for (int u = 0; u < width_; u += 2) {
       const auto factor = [&](double uc) {
         const double du = uc - image_k_.cx_px, dv = v - image_k_.cy_px;
         const double f = 1.0 - spec_.vignetting * (du * du + dv * dv) / corner2;
-        return static_cast<std::uint16_t>(std::lround(4096.0 * std::max(f, 0.0)));
+        return static_cast<std::uint16_t>(std::lround(256.0 * std::max(f, 0.0)));
       };
       const std::size_t i = (static_cast<std::size_t>(v) * width_ + u) * 2;
-      vignette_q12_[i + 0] = factor(u);          // Y0
-      vignette_q12_[i + 1] = factor(u + 0.5);    // U of the pair
-      vignette_q12_[i + 2] = factor(u + 1);      // Y1
-      vignette_q12_[i + 3] = factor(u + 0.5);    // V of the pair
+      vignette_q8_[i + 0] = factor(u);        // Y0
+      vignette_q8_[i + 1] = factor(u + 0.5);  // U of the pair
+      vignette_q8_[i + 2] = factor(u + 1);    // Y1
+      vignette_q8_[i + 3] = factor(u + 0.5);  // V of the pair
     }
   }
 }
 
 void CameraEffects::buildNoise(std::mt19937_64& rng) {
+  // a frame reads noise_[offset, offset + frame bytes) with offset < 2^18: no wrap-around
+  noise_.assign((std::size_t{1} << kNoiseBits) + static_cast<std::size_t>(width_) * height_ * 2,
+                0);
   if (spec_.noise_std == 0.0) return;
   std::normal_distribution<double> normal(0.0, 1.0);
-  noise_.resize(std::size_t{1} << kNoiseBits);
   for (std::size_t i = 0; i < noise_.size(); ++i) {
     const double sigma = (i % 2 == 0) ? spec_.noise_std : 0.5 * spec_.noise_std;  // Y : U, V
     noise_[i] = static_cast<std::int8_t>(std::clamp(std::lround(sigma * normal(rng)), -127L, 127L));
   }
 }
 
-void CameraEffects::gains(double log_gain, double out[3]) const {
-  const double g = std::exp(log_gain);
-  out[0] = g * red_gain_;
-  out[1] = g;
-  out[2] = g * blue_gain_;
+std::array<std::uint16_t, 3> CameraEffects::currentGains() const {
+  const double g = std::exp(log_gain_episode_ + drift_);
+  const auto q8 = [](double gain) {
+    return static_cast<std::uint16_t>(std::clamp(std::lround(256.0 * gain), 0L, 65535L));
+  };
+  return {q8(g * red_gain_), q8(g), q8(g * blue_gain_)};
 }
 
-std::vector<std::uint8_t> CameraEffects::pack(const std::uint8_t* rgba, const double gain[3],
-                                              YuyvPacker& packer) const {
-  const std::size_t pixels = static_cast<std::size_t>(width_) * height_;
-  std::vector<std::uint8_t> img(pixels * 4);
-  if (remap_.empty()) {
-    std::copy(rgba, rgba + pixels * 4, img.begin());
-  } else {
-    for (std::size_t p = 0; p < pixels; ++p)
-      std::memcpy(img.data() + 4 * p, rgba + 4 * std::size_t{remap_[p]}, 4);
+std::array<std::uint16_t, 3> CameraEffects::beginFrame(double time_s) {
+  frame_dt_s_ = last_time_s_ < 0.0 ? 0.0 : time_s - last_time_s_;
+  last_time_s_ = time_s;
+  if (frame_dt_s_ > 0.0 && spec_.exposure_drift_std > 0.0) {
+    // Ornstein-Uhlenbeck step: keeps the wander's std dev at exposure_drift_std.
+    const double a = std::exp(-frame_dt_s_ / spec_.exposure_drift_period_s);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    drift_ = a * drift_ + spec_.exposure_drift_std * std::sqrt(1.0 - a * a) * normal(rng_);
   }
-  const std::uint16_t q[4] = {static_cast<std::uint16_t>(std::lround(256.0 * gain[0])),
-                              static_cast<std::uint16_t>(std::lround(256.0 * gain[1])),
-                              static_cast<std::uint16_t>(std::lround(256.0 * gain[2])), 256};
-  if (q[0] != 256 || q[1] != 256 || q[2] != 256) {
-    for (std::size_t i = 0; i < img.size(); ++i) {
-      const unsigned v = (static_cast<unsigned>(img[i]) * q[i & 3u] + 128u) >> 8;
-      img[i] = static_cast<std::uint8_t>(std::min(v, 255u));
-    }
-  }
-  return packer.packRgbaBottomUp(img.data(), width_, height_);
+  return currentGains();
+}
+
+std::vector<std::uint8_t> CameraEffects::pack(const std::uint8_t* rgba, YuyvPacker& packer) const {
+  if (remap_.empty()) return packer.packRgbaBottomUp(rgba, width_, height_);
+  return packer.packRgbaBottomUp(remap(rgba).data(), width_, height_);
 }
 
 void CameraEffects::blur(std::vector<std::uint8_t>& yuyv, double shift_u_px,
                          double shift_v_px) const {
-  const int ru = std::min(kMaxBlurRadius_px, static_cast<int>(std::lround(std::abs(shift_u_px) / 2)));
-  const int rv = std::min(kMaxBlurRadius_px, static_cast<int>(std::lround(std::abs(shift_v_px) / 2)));
-  std::vector<int> scratch;
-  const std::ptrdiff_t row_bytes = static_cast<std::ptrdiff_t>(width_) * 2;
+  const int ru =
+      std::min(kMaxBlurRadius_px, static_cast<int>(std::lround(std::abs(shift_u_px) / 2)));
+  const int rv =
+      std::min(kMaxBlurRadius_px, static_cast<int>(std::lround(std::abs(shift_v_px) / 2)));
+  const std::size_t row_bytes = static_cast<std::size_t>(width_) * 2;
   if (ru >= 1) {
+    // luminance along each row: running sum over 2 ru + 1 samples, ends repeated
+    const int n = 2 * ru + 1;
+    const int inv_q16 = (65536 + n / 2) / n;
+    // prefix[j] = sum of the first j padded samples (ends repeated ru times)
+    std::vector<int> prefix(static_cast<std::size_t>(width_ + 2 * ru + 1));
+    std::vector<int> box(static_cast<std::size_t>(width_));
     for (int v = 0; v < height_; ++v) {
       std::uint8_t* row = yuyv.data() + v * row_bytes;
-      boxBlur(row, width_, 2, ru, scratch);                    // Y
-      boxBlur(row + 1, width_ / 2, 4, std::max(1, ru / 2), scratch);  // U (one per pair)
-      boxBlur(row + 3, width_ / 2, 4, std::max(1, ru / 2), scratch);  // V
+      int run = 0;
+      prefix[0] = 0;
+      for (int j = 0; j < ru; ++j) prefix[j + 1] = (run += row[0]);
+      for (int u = 0; u < width_; ++u) prefix[ru + u + 1] = (run += row[2 * u]);
+      for (int j = 0; j < ru; ++j) prefix[ru + width_ + j + 1] = (run += row[2 * (width_ - 1)]);
+      boxFromPrefix(box.data(), prefix.data(), n, inv_q16, static_cast<std::size_t>(width_));
+      for (int u = 0; u < width_; ++u) row[2 * u] = static_cast<std::uint8_t>(box[u]);
     }
   }
   if (rv >= 1) {
-    for (std::ptrdiff_t b = 0; b < row_bytes; ++b) boxBlur(yuyv.data() + b, height_, row_bytes, rv, scratch);
+    // every byte along the columns: running sums of whole rows (vectorised), ends repeated
+    const int n = 2 * rv + 1;
+    const int inv_q16 = (65536 + n / 2) / n;
+    // the rows still needed unblurred: a ring of 2 rv + 2 rows (row v is overwritten after its
+    // sum is taken, and row v - rv is subtracted later)
+    const int ring = 2 * rv + 2;
+    std::vector<std::uint8_t> kept(static_cast<std::size_t>(ring) * row_bytes);
+    const auto keep = [&](int v) {
+      std::memcpy(kept.data() + static_cast<std::size_t>(v % ring) * row_bytes,
+                  yuyv.data() + static_cast<std::size_t>(v) * row_bytes, row_bytes);
+    };
+    for (int v = 0; v < std::min(height_, rv + 1); ++v) keep(v);
+    const auto rowAt = [&](int v) {
+      return kept.data() +
+             static_cast<std::size_t>(std::clamp(v, 0, height_ - 1) % ring) * row_bytes;
+    };
+    std::vector<int> sum(row_bytes, 0);
+    for (int k = -rv; k <= rv; ++k) {
+      const std::uint8_t* r = rowAt(k);
+      for (std::size_t b = 0; b < row_bytes; ++b) sum[b] += r[b];
+    }
+    for (int v = 0; v < height_; ++v) {
+      if (v + rv + 1 < height_) keep(v + rv + 1);
+      averageSums(yuyv.data() + v * row_bytes, sum.data(), inv_q16, row_bytes);
+      slideSums(sum.data(), rowAt(v + rv + 1), rowAt(v - rv), row_bytes);
+    }
   }
 }
 
-void CameraEffects::vignette(std::vector<std::uint8_t>& yuyv) const {
-  if (vignette_q12_.empty()) return;
-  for (std::size_t i = 0; i < yuyv.size(); ++i) {
-    const int centre = (i & 1u) ? 128 : 0;  // Y scales to black, chroma to grey
-    yuyv[i] = clampByte(centre + (((yuyv[i] - centre) * vignette_q12_[i]) >> 12));
-  }
+void CameraEffects::vignetteAndNoise(std::vector<std::uint8_t>& yuyv, std::uint32_t offset) const {
+  if (spec_.vignetting == 0.0 && spec_.noise_std == 0.0) return;
+  scaleAndAdd(yuyv.data(), vignette_q8_.data(), noise_.data() + offset, yuyv.size());
 }
 
-void CameraEffects::addNoise(std::vector<std::uint8_t>& yuyv, std::uint32_t offset) const {
-  if (noise_.empty()) return;
-  for (std::size_t i = 0; i < yuyv.size(); ++i) {
-    yuyv[i] = clampByte(yuyv[i] + noise_[(offset + i) & kNoiseMask]);
-  }
-}
-
-std::vector<std::uint8_t> CameraEffects::expose(const std::uint8_t* rgba, double time_s,
-                                                const hal::Pose3& camera_in_world,
-                                                YuyvPacker& packer) {
-  const double dt_s = last_time_s_ < 0.0 ? 0.0 : time_s - last_time_s_;
-  if (dt_s > 0.0 && spec_.exposure_drift_std > 0.0) {
-    // Ornstein-Uhlenbeck step: keeps the wander's std dev at exposure_drift_std.
-    const double a = std::exp(-dt_s / spec_.exposure_drift_period_s);
-    std::normal_distribution<double> normal(0.0, 1.0);
-    drift_ = a * drift_ + spec_.exposure_drift_std * std::sqrt(1.0 - a * a) * normal(rng_);
-  }
-  double g[3];
-  gains(log_gain_episode_ + drift_, g);
-  std::vector<std::uint8_t> yuyv = pack(rgba, g, packer);
-  if (spec_.motion_blur_exposure_s > 0.0 && dt_s > 0.0) {
+std::vector<std::uint8_t> CameraEffects::finishFrame(const std::uint8_t* rgba,
+                                                     const hal::Pose3& camera_in_world,
+                                                     YuyvPacker& packer) {
+  std::vector<std::uint8_t> yuyv = pack(rgba, packer);
+  if (spec_.motion_blur_exposure_s > 0.0 && frame_dt_s_ > 0.0) {
     // rotation of the camera since the last frame, in the camera frame (x forward, y left, z up)
     const Eigen::AngleAxisd turn(last_camera_.linear().transpose() * camera_in_world.linear());
     const Eigen::Vector3d rot = turn.angle() * turn.axis();
-    const double k = spec_.motion_blur_exposure_s / dt_s;
+    const double k = spec_.motion_blur_exposure_s / frame_dt_s_;
     blur(yuyv, image_k_.fx_px * rot.z() * k, image_k_.fy_px * rot.y() * k);
   }
-  vignette(yuyv);
-  const std::uint32_t offset = static_cast<std::uint32_t>(rng_() & kNoiseMask) & ~3u;
-  addNoise(yuyv, offset);
-  last_time_s_ = time_s;
   last_camera_ = camera_in_world;
+  const std::uint32_t offset = static_cast<std::uint32_t>(rng_() & kNoiseMask) & ~3u;
+  vignetteAndNoise(yuyv, offset);
   return yuyv;
 }
 
 std::vector<std::uint8_t> CameraEffects::preview(const std::uint8_t* rgba,
                                                  YuyvPacker& packer) const {
-  double g[3];
-  gains(log_gain_episode_ + drift_, g);
-  std::vector<std::uint8_t> yuyv = pack(rgba, g, packer);
-  vignette(yuyv);
-  addNoise(yuyv, 0);
+  std::vector<std::uint8_t> yuyv = pack(rgba, packer);
+  vignetteAndNoise(yuyv, 0);
   return yuyv;
 }
 
 std::vector<std::uint8_t> CameraEffects::remap(const std::uint8_t* rgba) const {
   const std::size_t pixels = static_cast<std::size_t>(width_) * height_;
-  std::vector<std::uint8_t> out(rgba, rgba + pixels * 4);
-  if (remap_.empty()) return out;
+  if (remap_.empty()) return {rgba, rgba + pixels * 4};
+  std::vector<std::uint8_t> out(pixels * 4);
   for (std::size_t p = 0; p < pixels; ++p)
     std::memcpy(out.data() + 4 * p, rgba + 4 * std::size_t{remap_[p]}, 4);
   return out;

@@ -2,21 +2,26 @@
 // renderer and around the YUYV packing, in the order a camera forms an image:
 //   1. exposure and white balance: a per-episode log-gain error and red / blue gain errors, plus
 //      a slow auto-exposure wander (an Ornstein-Uhlenbeck process of the log gain with the
-//      spec's correlation time), as one gain per RGB channel on the rendered RGBA;
+//      spec's correlation time), as one gain per RGB channel; the renderer applies it to the
+//      vertex colours (a global gain commutes with colour interpolation), so it costs no pixel
+//      work and keeps the packer's colour cache effective;
 //   2. the lens: radial distortion (hal/lens.hpp) by a nearest-pixel remap from a render made
 //      with a shorter focal length, so the barrel-distorted corners still see the scene;
 //   3. YUYV packing (the world's cached BT.601 packer);
-//   4. motion blur: a box blur along the image rows and / or columns, as long as the image moved
-//      during the exposure time (the camera's rotation since the last frame, scaled);
-//   5. vignetting: cos^4-like fall-off, brightness and chroma scaled by 1 - v (r / r_corner)^2;
+//   4. motion blur: a box blur as long as the image moved during the exposure time (the
+//      camera's rotation since the last frame, scaled): along the rows on the luminance (the
+//      chroma, at half resolution already, is left sharp), along the columns on every byte;
+//   5. vignetting: brightness and chroma scaled by 1 - v (r / r_corner)^2 (in steps of 1/256),
+//      and
 //   6. sensor noise: Gaussian, std dev sigma on Y and sigma / 2 on U and V, read from a seeded
-//      table at a random offset per frame (a table of 2^18 values is longer than a frame).
-// Steps 5 and 6 run on contiguous byte arrays so the compiler vectorises them; the costs are in
-// the realism benchmark (bench/world_bench.cpp, BM_WorldFrameRealism).
+//      table at a random offset per frame (the table is 2^18 values longer than a frame),
+//      both in one pass over contiguous arrays that the compiler vectorises.
+// The costs are in the realism benchmark (bench/world_bench.cpp, BM_WorldFrameRealism).
 // The geometric remap alone is also applied to ground-truth label renders, so truth and camera
 // stay pixel-aligned.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -44,11 +49,16 @@ class CameraEffects {
   /// Intrinsics of the delivered image: the camera's, with the lens's k1, k2.
   const hal::CameraIntrinsics& imageIntrinsics() const { return image_k_; }
 
-  /// The frame a camera delivers from a rendered RGBA image (bottom row first, as GL reads it)
-  /// exposed at `time_s` with the camera at `camera_in_world`: YUYV, top row first. Advances
-  /// the exposure wander, the motion-blur pose and the noise stream.
-  std::vector<std::uint8_t> expose(const std::uint8_t* rgba, double time_s,
-                                   const hal::Pose3& camera_in_world, YuyvPacker& packer);
+  /// Starts the frame exposed at `time_s`: advances the auto-exposure wander and returns the
+  /// colour gains (red, green, blue; 256 = 1) the renderer must apply.
+  std::array<std::uint16_t, 3> beginFrame(double time_s);
+  /// The colour gains now, without advancing anything (for saving frames).
+  std::array<std::uint16_t, 3> currentGains() const;
+  /// The frame a camera delivers from the RGBA image rendered with beginFrame's gains (bottom
+  /// row first, as GL reads it) with the camera at `camera_in_world`: YUYV, top row first.
+  /// Advances the motion-blur pose and the noise stream.
+  std::vector<std::uint8_t> finishFrame(const std::uint8_t* rgba,
+                                        const hal::Pose3& camera_in_world, YuyvPacker& packer);
   /// The same image without advancing any state and without blur (for saving frames).
   std::vector<std::uint8_t> preview(const std::uint8_t* rgba, YuyvPacker& packer) const;
   /// The lens remap alone of a bottom-up RGBA image (nearest pixel; for truth renders).
@@ -59,12 +69,9 @@ class CameraEffects {
   void buildRemap();
   void buildVignette();
   void buildNoise(std::mt19937_64& rng);
-  std::vector<std::uint8_t> pack(const std::uint8_t* rgba, const double gain[3],
-                                 YuyvPacker& packer) const;
+  std::vector<std::uint8_t> pack(const std::uint8_t* rgba, YuyvPacker& packer) const;
   void blur(std::vector<std::uint8_t>& yuyv, double shift_u_px, double shift_v_px) const;
-  void vignette(std::vector<std::uint8_t>& yuyv) const;
-  void addNoise(std::vector<std::uint8_t>& yuyv, std::uint32_t offset) const;
-  void gains(double log_gain, double out[3]) const;
+  void vignetteAndNoise(std::vector<std::uint8_t>& yuyv, std::uint32_t offset) const;
 
   CameraRealismSpec spec_;
   int width_ = 0;
@@ -72,13 +79,14 @@ class CameraEffects {
   hal::CameraIntrinsics image_k_;
   hal::CameraIntrinsics render_k_;
   std::vector<std::uint32_t> remap_;          // output pixel (bottom-up) -> source pixel
-  std::vector<std::uint16_t> vignette_q12_;   // per YUYV byte: 4096 * (1 - fall-off)
-  std::vector<std::int8_t> noise_;            // YUYV-ordered noise, 2^18 bytes
+  std::vector<std::uint16_t> vignette_q8_;  // per YUYV byte: 256 * (1 - fall-off)
+  std::vector<std::int8_t> noise_;         // YUYV-ordered noise, 2^18 + a frame's bytes
   double log_gain_episode_ = 0.0;             // per-episode exposure error
   double red_gain_ = 1.0;                     // per-episode white balance
   double blue_gain_ = 1.0;
   double drift_ = 0.0;                        // auto-exposure wander (log gain)
   double last_time_s_ = -1.0;
+  double frame_dt_s_ = 0.0;  // time since the previous frame (for blur)
   hal::Pose3 last_camera_ = hal::Pose3::Identity();
   std::mt19937_64 rng_;
 };

@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 #include <stdexcept>
@@ -77,14 +78,33 @@ void Renderer::makeCurrent() {
   }
 }
 
-void Renderer::draw(const std::vector<Vertex>& v, int first, int count, RenderMode mode) {
+void Renderer::draw(const std::vector<Vertex>& v, int first, int count, RenderMode mode,
+                    const std::vector<std::array<std::uint8_t, 4>>* colours) {
   if (count <= 0) return;
   const auto* base = reinterpret_cast<const std::uint8_t*>(v.data());
   const std::size_t colour_offset =
       mode == RenderMode::Shaded ? offsetof(Vertex, shaded) : offsetof(Vertex, label);
   glVertexPointer(3, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, x));
-  glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), base + colour_offset);
+  if (colours != nullptr && mode == RenderMode::Shaded) {
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, colours->data());
+  } else {
+    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), base + colour_offset);
+  }
   glDrawArrays(GL_TRIANGLES, first, count);
+}
+
+const std::vector<std::array<std::uint8_t, 4>>* Renderer::exposed(
+    const std::vector<Vertex>& v, const std::array<std::uint16_t, 3>& gain_q8, int slot) {
+  std::vector<std::array<std::uint8_t, 4>>& out = exposed_[static_cast<std::size_t>(slot)];
+  out.resize(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const unsigned g = (static_cast<unsigned>(v[i].shaded[c]) * gain_q8[c] + 128u) >> 8;
+      out[i][c] = static_cast<std::uint8_t>(std::min(g, 255u));
+    }
+    out[i][3] = 255;
+  }
+  return &out;
 }
 
 void Renderer::render(const DrawScene& scene, const hal::Pose3& camera_in_world,
@@ -134,14 +154,21 @@ const std::uint8_t* Renderer::renderRgba(const DrawScene& scene, const hal::Pose
 
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
-  if (scene.ground) draw(*scene.ground, 0, static_cast<int>(scene.ground->size()), mode);
+  const bool gained = scene.colour_gain_q8 != nullptr && mode == RenderMode::Shaded;
+  const auto colours = [&](const std::vector<Vertex>& v, int slot) {
+    return gained ? exposed(v, *scene.colour_gain_q8, slot) : nullptr;
+  };
+  if (scene.ground)
+    draw(*scene.ground, 0, static_cast<int>(scene.ground->size()), mode, colours(*scene.ground, 0));
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
-  if (scene.solids) draw(*scene.solids, 0, static_cast<int>(scene.solids->size()), mode);
+  if (scene.solids)
+    draw(*scene.solids, 0, static_cast<int>(scene.solids->size()), mode, colours(*scene.solids, 1));
   if (scene.dynamic) {
+    const auto* dynamic_colours = colours(*scene.dynamic, 2);
     for (const auto& [first, count] : scene.dynamic_ranges)
-      draw(*scene.dynamic, first, count, mode);
+      draw(*scene.dynamic, first, count, mode, dynamic_colours);
   }
 
   // Read back, bottom row first

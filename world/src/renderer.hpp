@@ -27,6 +27,10 @@ struct DrawScene {
   const std::vector<Vertex>* solids = nullptr;      ///< static solids, depth tested
   const std::vector<Vertex>* dynamic = nullptr;     ///< robots and ball, depth tested
   std::vector<std::pair<int, int>> dynamic_ranges;  ///< (first, count) ranges of `dynamic`
+  /// Camera exposure and white balance as gains on the shaded colours (red, green, blue; 256 =
+  /// 1.0; null: none). A global gain commutes with the rasteriser's colour interpolation, so it
+  /// is applied to the vertex colours instead of to every pixel.
+  const std::array<std::uint16_t, 3>* colour_gain_q8 = nullptr;
 };
 
 /// One OSMesa context and its framebuffer. Not thread-safe.
@@ -54,13 +58,17 @@ class Renderer {
 
  private:
   void makeCurrent();
-  void draw(const std::vector<Vertex>& v, int first, int count, RenderMode mode);
+  void draw(const std::vector<Vertex>& v, int first, int count, RenderMode mode,
+            const std::vector<std::array<std::uint8_t, 4>>* colours = nullptr);
+  const std::vector<std::array<std::uint8_t, 4>>* exposed(
+      const std::vector<Vertex>& v, const std::array<std::uint16_t, 3>& gain_q8, int slot);
   struct Context;
   Context* ctx_ = nullptr;
   int width_ = 0;
   int height_ = 0;
   std::vector<std::uint8_t> framebuffer_;  // RGBA, bottom row first (GL convention)
   std::vector<std::uint8_t> readback_;
+  std::array<std::vector<std::array<std::uint8_t, 4>>, 3> exposed_;  // gained vertex colours
   std::string name_;
 };
 

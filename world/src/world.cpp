@@ -251,8 +251,11 @@ struct World::Impl {
       return;
     }
     const hal::CameraSpec& cam = spec.model.camera;
+    detail::DrawScene scene = sceneFor(i);
+    const std::array<std::uint16_t, 3> gains = effects[i]->currentGains();
+    if (gains != std::array<std::uint16_t, 3>{256, 256, 256}) scene.colour_gain_q8 = &gains;
     const std::uint8_t* rgba =
-        renderer->renderRgba(sceneFor(i), bodies[i]->cameraInWorld(), renderIntrinsics(i), mode);
+        renderer->renderRgba(scene, bodies[i]->cameraInWorld(), renderIntrinsics(i), mode);
     if (mode == detail::RenderMode::Shaded) {
       hal::CameraFrame frame;
       frame.width = cam.width;
@@ -280,8 +283,14 @@ struct World::Impl {
     for (int i = 0; i < static_cast<int>(robots.size()); ++i) {
       if (!robots[i]->active()) continue;
       const hal::Pose3 camera = bodies[i]->cameraInWorld();
-      const std::uint8_t* rgba = renderer->renderRgba(sceneFor(i), camera, renderIntrinsics(i),
-                                                      detail::RenderMode::Shaded);
+      detail::DrawScene scene = sceneFor(i);
+      std::array<std::uint16_t, 3> gains{256, 256, 256};
+      if (!effects.empty()) {
+        gains = effects[i]->beginFrame(time());
+        if (gains != std::array<std::uint16_t, 3>{256, 256, 256}) scene.colour_gain_q8 = &gains;
+      }
+      const std::uint8_t* rgba =
+          renderer->renderRgba(scene, camera, renderIntrinsics(i), detail::RenderMode::Shaded);
       hal::CameraFrame frame;
       frame.width = cam.width;
       frame.height = cam.height;
@@ -289,7 +298,7 @@ struct World::Impl {
         frame.yuyv = yuyv_packer.packRgbaBottomUp(rgba, cam.width, cam.height);
         frame.intrinsics = cam.intrinsics;
       } else {
-        frame.yuyv = effects[i]->expose(rgba, time(), camera, yuyv_packer);
+        frame.yuyv = effects[i]->finishFrame(rgba, camera, yuyv_packer);
         frame.intrinsics = effects[i]->imageIntrinsics();
       }
       frame.stamp_s = time();
