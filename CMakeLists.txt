@@ -44,6 +44,7 @@ add_subdirectory(perception)
 add_subdirectory(planning)
 add_subdirectory(agents)
 add_subdirectory(world)
+add_subdirectory(monitor)
 add_subdirectory(scenarios)
 add_subdirectory(apps)
 

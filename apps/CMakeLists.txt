@@ -9,13 +9,14 @@ add_library(turf_apps
   src/experiment_run.cpp
   src/game_control.cpp
   src/hw_run.cpp
+  src/monitoring.cpp
   src/perception_eval.cpp
   src/serial_bus_bridge.cpp
 )
 add_library(turf::apps ALIAS turf_apps)
 target_include_directories(turf_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(turf_apps
-  PUBLIC turf_scenarios turf_hal_dynamixel turf_hal_gamecontroller
+  PUBLIC turf_scenarios turf_monitor turf_hal_dynamixel turf_hal_gamecontroller
   PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs turf_warnings)
 
 add_executable(turf

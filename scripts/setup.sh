@@ -6,6 +6,7 @@
 #   scripts/setup.sh ci-tools           install only the CI tools (sanitizers, fuzzers, clean root)
 #   scripts/setup.sh --print-packages   print the build/run packages, one per line (no install)
 #   scripts/setup.sh --print-ci-packages  print the CI-only tools, one per line (no install)
+#   scripts/setup.sh --print-test-packages  print the test-only packages, one per line (no install)
 # Idempotent: installs only what is missing and rebuilds incrementally. Works as root or via sudo.
 # The two lists below are the single source of truth: scripts/check_deps.sh reads them through
 # --print-packages / --print-ci-packages and checks every file CMake used against them.
@@ -26,10 +27,18 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev  # OMPL's CMake config needs these
   libyaml-cpp-dev                  # scenario files with line numbers in errors
   libcli11-dev                     # the turf command line
-  nlohmann-json3-dev               # result and report files
+  nlohmann-json3-dev               # result and report files, monitor messages
+  libcpp-httplib-dev               # the live monitor's HTTP server + server-sent events (monitor/); no hand-written HTTP
   libgtest-dev libgmock-dev        # tests
   libbenchmark-dev                 # benchmarks
   ompl-demos sqlite3               # ompl_benchmark_statistics + sqlite3 (tests/cli/experiment_test.sh)
+)
+
+# Test-only packages (`scripts/setup.sh test` installs them): the browser test of the live monitor and the
+# MCAP recording test (tests/browser/, npm packages from its package-lock.json via `npm ci`).
+test_packages=(
+  chromium fonts-dejavu-core       # headless browser driven by playwright-core (never a downloaded browser)
+  nodejs npm                       # runs tests/browser/*.mjs (playwright-core, @mcap/core); npm skipped if present
 )
 
 # CI-only tools (.ci/run installs them with `scripts/setup.sh ci-tools`); a user never needs them.
@@ -54,11 +63,18 @@ case "${1:-}" in
     printf '%s\n' "${ci_packages[@]}"
     exit 0
     ;;
+  --print-test-packages)
+    printf '%s\n' "${test_packages[@]}"
+    exit 0
+    ;;
   ci-tools) packages=("${ci_packages[@]}") ;;
+  test) packages+=("${test_packages[@]}") ;;
 esac
 
 missing=()
 for p in "${packages[@]}"; do
+  # a Node.js that bundles npm (e.g. NodeSource's nodejs) conflicts with Debian's npm package
+  if [ "$p" = npm ] && command -v npm >/dev/null; then continue; fi
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
     missing+=("$p")
   fi
@@ -88,6 +104,8 @@ case "${1:-}" in
     ;;
   test)
     shift
+    # the browser/recording tests' npm packages, exactly as locked (never downloads a browser)
+    (cd "$here/tests/browser" && npm ci --no-audit --no-fund --loglevel=error)
     ctest --test-dir "$build" --output-on-failure -j"$jobs" "$@"
     ;;
   "") ;;

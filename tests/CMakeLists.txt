@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 set(TURF_TEST_SOURCES
   apps/gamecontroller_match_test.cpp
   agents/agent_test.cpp
+  agents/telemetry_test.cpp
   agents/motion_player_test.cpp
   agents/fall_detector_test.cpp
   agents/game_state_test.cpp

@@ -193,8 +193,10 @@ Eigen::Vector2d Agent::ballTravel(const perception::GridSnapshotPtr& map, double
   request.map = map;
   const auto p0 = std::chrono::steady_clock::now();
   const planning::PlanResult plan = ball_planner_->plan(request);
-  telemetry_.plan_wall_s +=
+  const double ball_plan_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+  telemetry_.plan_wall_s += ball_plan_s;
+  tick_plan_s_ += ball_plan_s;
   if (plan.status == planning::PlanStatus::GoalReached) {
     ball_travel_in_odom_ = travelDirection({}, ball, config_.goal_in_start, 0.0);
   } else if (plan.status == planning::PlanStatus::Ok) {
@@ -269,7 +271,10 @@ void Agent::applyMotionSupervisor(const hal::Sensors& sensors, const WalkOutput&
 }
 
 hal::Status Agent::tick() {
+  const auto t0 = std::chrono::steady_clock::now();
   const hal::Sensors sensors = robot_.read();
+  tick_plan_s_ = 0.0;
+  double vision_s = 0.0;
   const double dt_s = last_time_s_ ? std::clamp(sensors.time_s - *last_time_s_, 0.0, 0.05) : 0.0;
   last_time_s_ = sensors.time_s;
   telemetry_.time_s = sensors.time_s;
@@ -283,13 +288,17 @@ hal::Status Agent::tick() {
   if (sensors.camera) {
     last_frame_ = sensors.camera;
     ++telemetry_.frames;
+    if (vision_ && listener_) {
+      // a retrained table (monitor) takes effect with this frame
+      if (auto table = listener_->takeColorTable()) vision_->setColorTable(*table);
+    }
     if (vision_) {
       std::array<double, hal::kJointCount> q{};
       for (int i = 0; i < hal::kJointCount; ++i) q[i] = sensors.joints[i].position_rad;
       const auto v0 = std::chrono::steady_clock::now();
       vision_->process(*sensors.camera, q);
-      telemetry_.vision_wall_s +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - v0).count();
+      vision_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - v0).count();
+      telemetry_.vision_wall_s += vision_s;
       telemetry_.obstacles = static_cast<int>(vision_->obstacles().size());
       telemetry_.ball_seen = vision_->last().ball.has_value();
     }
@@ -355,6 +364,7 @@ hal::Status Agent::tick() {
     const double plan_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
     telemetry_.plan_wall_s += plan_s;
+    tick_plan_s_ += plan_s;
     if (plan.replanned || plan.planning_time_s > 0.0) telemetry_.replan_wall_s.push_back(plan_s);
     telemetry_.plan_status = plan.status;
     telemetry_.goal_reached = plan.status == planning::PlanStatus::GoalReached;
@@ -402,7 +412,30 @@ hal::Status Agent::tick() {
   telemetry_.steps = walk_.stepCount();
   hal::Commands commands = composeCommands(legs, head, sensors.time_s);
   if (motion_) applyMotionSupervisor(sensors, legs, dt_s, commands);
-  return robot_.write(commands);
+  const hal::Status wrote = robot_.write(commands);
+  if (listener_) publish(sensors, head, vision_s, t0);
+  return wrote;
+}
+
+void Agent::publish(const hal::Sensors& sensors, const HeadTarget& head, double vision_s,
+                    std::chrono::steady_clock::time_point t0) {
+  const bool framed = sensors.camera.has_value();
+  TickTelemetry view{telemetry_, sensors};
+  view.frame = framed ? &*sensors.camera : nullptr;
+  view.vision = framed && vision_ ? &vision_->last() : nullptr;
+  view.grid = vision_ ? &vision_->grid() : nullptr;
+  view.obstacles = vision_ ? &vision_->obstacles() : nullptr;
+  view.colour_table = vision_ ? &vision_->colorTable() : nullptr;
+  view.head.pan_target_rad = head.pan_rad;
+  view.head.tilt_target_rad = head.tilt_rad;
+  view.head.pan_measured_rad = sensors.joints[hal::index(hal::JointId::HeadPan)].position_rad;
+  view.head.tilt_measured_rad = sensors.joints[hal::index(hal::JointId::HeadTilt)].position_rad;
+  view.timings.vision_s = vision_s;
+  view.timings.plan_s = tick_plan_s_;
+  view.timings.total_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++views_built_;
+  listener_->onTick(view);
 }
 
 }  // namespace turf::agents

@@ -37,6 +37,8 @@ void VisionPipeline::process(const hal::CameraFrame& frame,
       kin_, joints[hal::index(hal::JointId::HeadPan)], joints[hal::index(hal::JointId::HeadTilt)],
       perception::torsoInBodyFromStance(stance), frame.intrinsics);
 
+  out_.horizon_left_px = perception::horizonRow(camera, 0.0);
+  out_.horizon_right_px = perception::horizonRow(camera, frame.width - 1.0);
   perception::applyHorizon(out_.contour, camera, config_.projection);
   perception::project(out_.contour, camera, config_.projection, out_.scan);
   grid_.integrate(out_.scan, frame.stamp_s);

@@ -119,6 +119,7 @@ HwRunResult runOnHardware(const Scenario& scenario, const HwRunOptions& options,
   ro.pose_log_rate_hz = scenario.limits.pose_log_rate_hz;
   ro.starts = {start};
   ro.stop = options.stop;
+  ro.hooks = options.hooks;
   if (game) ro.game_state = [&game](double) { return &game->update(); };
   scenarios::Runner runner(backend, {ac}, ro);
   const scenarios::RunResult run = runner.run();

@@ -52,6 +52,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const EpisodeOptions& options
   ro.seed = options.seed;
   ro.mover_walk = scenario.agent.walk;
   ro.stop = options.stop;
+  ro.hooks = options.hooks;
   Runner runner(*backend, {config}, ro, &referee);
   const RunResult run = runner.run();
   if (options.after_run) options.after_run(*backend);

@@ -95,6 +95,7 @@ RunOptions matchRunOptions(const Scenario& s, const MatchOptions& o) {
   ro.mover_walk = s.agent.walk;
   ro.threads = o.threads;
   ro.stop = o.stop;
+  ro.hooks = o.hooks;
   return ro;
 }
 

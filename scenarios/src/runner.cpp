@@ -94,6 +94,8 @@ Runner::Runner(Backend& backend, const std::vector<agents::AgentConfig>& configs
         options_.movers[m], options_.mover_walk, backend_.world()->spec().model,
         backend_.robot(index), options_.seed + 1000003ULL * (m + 1)));
   }
+  for (std::size_t i = 0; i < agents_.size() && i < options_.hooks.telemetry.size(); ++i)
+    agents_[i]->setTelemetryListener(options_.hooks.telemetry[i]);
   options_.starts.resize(configs.size());
   next_frame_t_.assign(configs.size(), 0.0);
   last_frame_count_.assign(configs.size(), 0);
@@ -193,7 +195,8 @@ RunResult Runner::run() {
   std::chrono::duration<double> in_advance{0}, in_agents{0}, in_judge{0};
   std::vector<Placement> placed;
   while (true) {
-    if (options_.stop && options_.stop()) {
+    if ((options_.stop && options_.stop()) ||
+        (options_.hooks.control && !options_.hooks.control->beforeTick(backend_.timeS()))) {
       r.stopped = true;
       break;
     }
@@ -220,6 +223,7 @@ RunResult Runner::run() {
       in_judge += std::chrono::steady_clock::now() - j0;
     }
     if (observer_) observer_(*this);
+    if (options_.hooks.on_tick) options_.hooks.on_tick(*this);
     if (judge_ && judge_->finished()) break;
     if (t >= options_.duration_s - 1e-9) {
       if (judge_) judge_->timeoutAt(t);

@@ -2,6 +2,7 @@
 // never the world; the goal is given in the frame of its start pose (the task, not truth).
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include "turf/agents/game_state.hpp"
 #include "turf/agents/head_control.hpp"
 #include "turf/agents/roles.hpp"
+#include "turf/agents/telemetry.hpp"
 #include "turf/agents/vision.hpp"
 #include "turf/agents/walk_engine.hpp"
 #include "turf/core/params.hpp"
@@ -131,6 +133,11 @@ class Agent {
 
   /// Current beliefs.
   const AgentTelemetry& telemetry() const { return telemetry_; }
+  /// Attaches a listener for per-tick telemetry (not owned; null detaches). Without one the
+  /// agent builds no telemetry view at all. Takes effect at the next tick; not thread-safe.
+  void setTelemetryListener(TelemetryListener* listener) { listener_ = listener; }
+  /// Telemetry views built so far (one per tick with a listener; 0 without one).
+  long telemetryViewsBuilt() const { return views_built_; }
   /// The latest camera frame received, if any.
   const std::optional<hal::CameraFrame>& lastFrame() const { return last_frame_; }
   /// The vision pipeline (null when vision is disabled).
@@ -154,6 +161,8 @@ class Agent {
                               std::optional<planning::VelocityCommand>& direct);
   void applyMotionSupervisor(const hal::Sensors& sensors, const WalkOutput& legs, double dt_s,
                              hal::Commands& commands);
+  void publish(const hal::Sensors& sensors, const HeadTarget& head, double vision_s,
+               std::chrono::steady_clock::time_point t0);
 
   AgentConfig config_;
   hal::Robot& robot_;
@@ -173,6 +182,9 @@ class Agent {
   std::optional<double> last_imu_yaw_;
   hal::Pose2 last_walk_odometry_;
   std::optional<GameState> game_;
+  TelemetryListener* listener_ = nullptr;
+  long views_built_ = 0;
+  double tick_plan_s_ = 0.0;  // planning wall time of the current tick
 };
 
 }  // namespace turf::agents

@@ -43,6 +43,9 @@ struct VisionOutput {
   perception::GroundScan scan;                    ///< projected boundary points and free rays
   std::optional<perception::BallDetection> ball;  ///< the ball, if seen
   double stamp_s = 0.0;                           ///< frame time
+  /// Image row of the horizon at the frame's first and last column, px (+inf: none in view).
+  double horizon_left_px = 0.0;
+  double horizon_right_px = 0.0;  ///< see horizon_left_px
 };
 
 /// Vision and local map of one agent. Not thread-safe.
@@ -70,6 +73,10 @@ class VisionPipeline {
   const VisionOutput& last() const { return out_; }
   /// Settings in use.
   const VisionConfig& config() const { return config_; }
+  /// The colour table in use.
+  const perception::ColorTable& colorTable() const { return lut_; }
+  /// Uses `table` from the next frame on (a retrained table from the monitor).
+  void setColorTable(const perception::ColorTable& table) { lut_ = table; }
 
  private:
   VisionConfig config_;

@@ -35,6 +35,7 @@ struct HwRunOptions {
   std::function<bool()> stop;           ///< stop request (e.g. StopSignal::requested)
   std::optional<RobotGameControlOptions> game_control;  ///< obey a GameController (UDP 3838,
                                                         ///< status on 3939); none: play
+  scenarios::RunHooks hooks;  ///< monitor / recorder (telemetry listeners, run control)
 };
 
 /// What a run on hardware did.

@@ -33,6 +33,7 @@ struct EpisodeOptions {
   BackendFactory backend;            ///< empty: in-process simulated robots (SimBackend)
   /// Called with the backend after the run, before it is destroyed (e.g. to read bus figures).
   std::function<void(const Backend&)> after_run;
+  RunHooks hooks;  ///< monitor / recorder: run control, telemetry listeners, tick observer
 };
 
 /// Everything an episode produced (robot 0).

@@ -60,6 +60,7 @@ struct MatchOptions {
   AgentOverrides overrides;            ///< planner, parameters, colour table (every agent)
   int threads = 1;                     ///< agents ticked in parallel (results do not change)
   std::function<bool()> stop;          ///< polled every tick (a signal arrived)
+  RunHooks hooks;  ///< monitor / recorder: run control, telemetry listeners, tick observer
 };
 
 /// One robot of the outputs.

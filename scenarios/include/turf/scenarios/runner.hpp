@@ -37,6 +37,30 @@ class Backend {
   virtual world::World* mutableWorld() { return nullptr; }
 };
 
+/// Run control (issue 14: the monitor's pause, single step, resume and speed): asked by the loop
+/// before every tick. It may block (paused) or pace the loop against its own injected clock; the
+/// loop itself never sleeps or reads a wall clock. Called on the loop's thread.
+class RunControl {
+ public:
+  virtual ~RunControl() = default;
+  /// Before the tick at backend time `time_s`: returns when that tick may run; false ends the
+  /// run (as a stop request).
+  virtual bool beforeTick(double time_s) = 0;
+};
+
+class Runner;
+
+/// What an application plugs into a run besides its robots (the monitor, a recorder); all
+/// empty by default, which costs nothing.
+struct RunHooks {
+  RunControl* control = nullptr;  ///< asked before every tick (not owned); null: free running
+  /// Per agent (by index; shorter is fine): a telemetry listener attached before the run (not
+  /// owned; null entries leave that agent without one).
+  std::vector<agents::TelemetryListener*> telemetry;
+  /// Called after every tick, after the runner's own observer (ground truth for a monitor).
+  std::function<void(const Runner&)> on_tick;
+};
+
 /// A robot a referee put somewhere (kick-off, after a goal): the runner tells its agent, as a
 /// robot handler's placement is told to a real robot.
 struct Placement {
@@ -127,6 +151,7 @@ struct RunOptions {
   /// Polled before every tick with the backend's time: a non-null game state is given to every
   /// agent (Agent::setGameState) for that tick; null leaves them as they are.
   std::function<const agents::GameState*(double time_s)> game_state;
+  RunHooks hooks;  ///< run control, telemetry listeners, a tick observer (monitor, recorder)
 };
 
 /// The loop. Not thread-safe; one per run.
