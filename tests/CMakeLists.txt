@@ -99,3 +99,12 @@ if(TURF_SLURMCTLD AND TURF_MUNGED)
     $<TARGET_FILE:turf> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.slurm PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 endif()
+
+# The live monitor in headless chromium and a recording read back with @mcap/core (issue 14;
+# tests/browser/, npm packages installed by `scripts/setup.sh test`; skipped without them).
+add_test(NAME browser.monitor COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh monitor
+  $<TARGET_FILE:turf> ${PROJECT_BINARY_DIR}/browser_test)
+add_test(NAME browser.mcap COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh mcap
+  $<TARGET_FILE:turf> ${PROJECT_BINARY_DIR}/browser_test)
+set_tests_properties(browser.monitor browser.mcap PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77
+  RUN_SERIAL TRUE)

@@ -54,4 +54,28 @@ void applyFidelityFlag(scenarios::Scenario& scenario, const std::string& text) {
   scenarios::forceFidelity(scenario, *tier);
 }
 
+void addMonitorFlags(CLI::App* cmd, apps::MonitorFlags& f) {
+  cmd->add_option_function<std::vector<std::string>>(
+         "--monitor",
+         [&f](const std::vector<std::string>& v) {
+           f.monitor = true;
+           f.address_port = v.empty() ? "" : v.front();
+         },
+         "Serve the live monitor (docs/monitor.md) on ADDR:PORT; default 127.0.0.1:0 (loopback, "
+         "any free port; the URL is printed). Another address only when given")
+      ->expected(0, 1);
+  cmd->add_flag("--monitor-exit", f.monitor_exit,
+                "With --monitor: exit when the run ends (default: keep serving until Ctrl-C)");
+  cmd->add_flag("--monitor-paused", f.paused, "With --monitor: start paused");
+  cmd->add_option("--monitor-speed", f.speed,
+                  "With --monitor: x real time, 0 = as fast as possible (the page can change it)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--monitor-dir", f.table_dir,
+                  "With --monitor: directory the page may save colour tables into");
+  cmd->add_option("--record", f.record,
+                  "Record telemetry, camera frames and ground truth to FILE.mcap (opens in "
+                  "Foxglove; turf replay FILE.mcap re-runs its perception)");
+}
+
 }  // namespace turf::cli

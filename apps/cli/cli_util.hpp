@@ -7,7 +7,10 @@
 #include <cstdint>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "turf/apps/data_paths.hpp"
+#include "turf/apps/monitoring.hpp"
 #include "turf/core/error.hpp"
 #include "turf/core/params.hpp"
 #include "turf/scenarios/scenario.hpp"
@@ -54,5 +57,9 @@ inline constexpr const char* kFidelityHelp =
 
 /// Applies a --fidelity value ("" = keep the scenario's); throws core::ConfigError otherwise.
 void applyFidelityFlag(scenarios::Scenario& scenario, const std::string& text);
+
+/// Adds --monitor [ADDR:PORT], --monitor-exit, --monitor-paused, --monitor-speed,
+/// --monitor-dir and --record FILE.mcap to `cmd`, filling `flags` when parsed.
+void addMonitorFlags(CLI::App* cmd, apps::MonitorFlags& flags);
 
 }  // namespace turf::cli

@@ -22,6 +22,7 @@ namespace turf::cli {
 namespace {
 
 struct MatchArgs {
+  apps::MonitorFlags monitor;
   std::string scenario;
   std::string seed = "1";
   std::string duration;
@@ -141,6 +142,13 @@ void run(const MatchArgs& a) {
                    a.status_port);
   }
 
+  std::vector<monitor::MonitorRobot> robots;
+  for (const auto& mr : s.match->robots) robots.push_back({mr.name, mr.kickoff, true});
+  for (const auto& m : s.movers) robots.push_back({m.name, m.start, false});
+  apps::Monitoring monitoring(
+      a.monitor, robots,
+      {{"command", "match"}, {"scenario", s.source}, {"seed", a.seed}, {"lut", a.lut}}, o.stop);
+  o.hooks = monitoring.hooks();
   const scenarios::MatchResult r = scenarios::runMatch(s, o);
   std::printf("%s\n", scenarios::matchLine(r).c_str());
   std::fflush(stdout);
@@ -158,6 +166,7 @@ void run(const MatchArgs& a) {
                    a.out.c_str(), link->trace().size());
     }
   }
+  monitoring.finish(r.sim_time_s, scenarios::matchLine(r));
   if (r.stopped) throw Interrupted{stop.signalNumber() ? stop.signalNumber() : 2};
 }
 
@@ -206,6 +215,7 @@ void addMatchCommand(CLI::App& app) {
                   "UDP port of the status packets (3939; 0 = any free port)")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
+  addMonitorFlags(cmd, a->monitor);
   cmd->callback([a] { run(*a); });
 }
 

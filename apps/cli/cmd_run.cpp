@@ -30,6 +30,7 @@ struct RunArgs {
   bool via_bus = false;
   int protocol = 1;
   std::vector<std::string> params;
+  apps::MonitorFlags monitor;
 };
 
 void printBus(const apps::SerialBusStats& b, int protocol) {
@@ -73,6 +74,15 @@ void run(const RunArgs& a) {
       bus = static_cast<const apps::SerialBusBackend&>(be).stats(0);
     };
   }
+  const hal::Pose2 start_pose = scenarios::findStart(s, a.start);
+  std::vector<monitor::MonitorRobot> robots{{"robot0", start_pose, true}};
+  for (const auto& m : s.movers) robots.push_back({m.name, m.start, false});
+  apps::Monitoring monitoring(
+      a.monitor, robots,
+      {{"command", "run"}, {"scenario", s.source}, {"start", a.start}, {"seed", a.seed},
+       {"lut", a.lut}, {"planner", a.planner}},
+      o.stop);
+  o.hooks = monitoring.hooks();
   const scenarios::EpisodeResult r = scenarios::runEpisode(s, o);
   std::printf("%s\n", scenarios::resultLine(r).c_str());
   std::fflush(stdout);
@@ -85,6 +95,7 @@ void run(const RunArgs& a) {
     std::fprintf(stderr, "turf: wrote %s/{pose_log.csv,path.png,result.json%s}\n", a.out.c_str(),
                  r.frames.empty() ? "" : ",frames/");
   }
+  monitoring.finish(r.sim_time_s, scenarios::resultLine(r));
   if (r.stopped) throw Interrupted{stop.signalNumber() ? stop.signalNumber() : 2};
 }
 
@@ -124,6 +135,7 @@ void addRunCommand(CLI::App& app) {
                   "With --via-bus: 1 (20 MX-28 + CM-730, 1 Mbps) or 2 (20 XM430, 2 Mbps)")
       ->check(CLI::IsMember({1, 2}))
       ->capture_default_str();
+  addMonitorFlags(cmd, args->monitor);
   cmd->callback([args] { run(*args); });
 }
 
