@@ -29,6 +29,7 @@ add_executable(turf
   cli/cmd_match.cpp
   cli/cmd_params.cpp
   cli/cmd_perception_eval.cpp
+  cli/cmd_replay.cpp
   cli/cmd_run.cpp
 )
 target_link_libraries(turf PRIVATE turf_apps CLI11::CLI11 opencv_core opencv_imgproc

@@ -2,6 +2,7 @@
 find_package(GTest REQUIRED)
 set(TURF_TEST_SOURCES
   apps/gamecontroller_match_test.cpp
+  apps/monitor_test.cpp
   agents/agent_test.cpp
   agents/telemetry_test.cpp
   agents/motion_player_test.cpp

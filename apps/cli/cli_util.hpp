@@ -4,10 +4,9 @@
 // written).
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "turf/apps/data_paths.hpp"
 #include "turf/apps/monitoring.hpp"

@@ -62,6 +62,7 @@ struct EmulatorArgs {
 };
 
 struct HwRunArgs {
+  apps::MonitorFlags monitor;
   std::string scenario;
   std::string port;
   int protocol = 1;
@@ -307,9 +308,16 @@ void runHw(const HwRunArgs& a) {
   std::fprintf(stderr,
                "turf: running the %s agent on %s (protocol %d.0); Ctrl-C: torque off and stop\n",
                s.name.c_str(), a.port.c_str(), a.protocol);
+  // the monitor and the recording see the same Agent as in simulation (no truth on hardware)
+  apps::Monitoring monitoring(
+      a.monitor, {{"robot0", scenarios::findStart(s, a.start), true}},
+      {{"command", "hw run"}, {"scenario", a.scenario}, {"start", a.start}, {"port", a.port}},
+      o.stop);
+  o.hooks = monitoring.hooks();
   const apps::HwRunResult r = apps::runOnHardware(s, o, clock);
   std::printf("%s\n", apps::hwResultLine(r).c_str());
   std::fflush(stdout);
+  monitoring.finish(0.0, apps::hwResultLine(r));
   if (r.loop.failed) throw std::runtime_error("the control loop stopped: " + r.loop.message);
   if (stop.requested() && stop.signalNumber()) throw Interrupted{stop.signalNumber()};
 }
@@ -320,6 +328,7 @@ void addRun(CLI::App& hw) {
       "run",
       "Run the scenario's agent on a real robot (100 Hz, torque off on Ctrl-C).\n"
       "Example: turf hw run scenarios/slalom.yaml --port /dev/ttyUSB0 --camera /dev/video0");
+  addMonitorFlags(cmd, a->monitor);
   cmd->add_option("scenario", a->scenario, "Scenario file (YAML). Default: the embedded slalom");
   cmd->add_option("--port", a->port, "Serial device (/dev/ttyUSB0, /dev/serial/by-id/..., a pty)")
       ->required();

@@ -77,11 +77,15 @@ void run(const RunArgs& a) {
   const hal::Pose2 start_pose = scenarios::findStart(s, a.start);
   std::vector<monitor::MonitorRobot> robots{{"robot0", start_pose, true}};
   for (const auto& m : s.movers) robots.push_back({m.name, m.start, false});
-  apps::Monitoring monitoring(
-      a.monitor, robots,
-      {{"command", "run"}, {"scenario", s.source}, {"start", a.start}, {"seed", a.seed},
-       {"lut", a.lut}, {"planner", a.planner}},
-      o.stop);
+  apps::Monitoring monitoring(a.monitor, robots,
+                              {{"command", "run"},
+                               {"scenario", a.scenario},
+                               {"scenario_source", s.source},
+                               {"start", a.start},
+                               {"seed", a.seed},
+                               {"lut", a.lut},
+                               {"planner", a.planner}},
+                              o.stop);
   o.hooks = monitoring.hooks();
   const scenarios::EpisodeResult r = scenarios::runEpisode(s, o);
   std::printf("%s\n", scenarios::resultLine(r).c_str());

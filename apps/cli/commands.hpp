@@ -22,4 +22,7 @@ void addParamsCommand(CLI::App& app);
 /// `turf compare A B`: path metrics of two pose logs (cmd_compare.cpp).
 void addCompareCommand(CLI::App& app);
 
+/// `turf replay FILE.mcap`: a recording's camera and joints back through perception.
+void addReplayCommand(CLI::App& app);
+
 }  // namespace turf::cli

@@ -39,8 +39,7 @@ class Monitoring::Control final : public scenarios::RunControl {
 
 namespace {
 double wallS() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 }  // namespace
 
@@ -119,7 +118,8 @@ void Monitoring::onTick(const scenarios::Runner& runner) {
     v.length_m = s.field.length_m;
     v.width_m = s.field.width_m;
     v.centre_m = s.field.centre_m;
-    for (const auto& p : s.posts) v.posts.push_back({p.position_m.x(), p.position_m.y(), p.radius_m});
+    for (const auto& p : s.posts)
+      v.posts.push_back({p.position_m.x(), p.position_m.y(), p.radius_m});
     for (int i = 0; i < w->robotCount() && i < static_cast<int>(robots_.size()); ++i)
       v.truth.push_back(w->truth(i).base);
     if (s.ball.present) v.ball = w->ballPosition().head<2>();
@@ -133,8 +133,8 @@ void Monitoring::finish(double time_s, const std::string& summary) {
     recorder_->log(time_s, 2, summary);
     const std::uint64_t n = recorder_->messageCount();
     recorder_->close();
-    std::fprintf(stderr, "turf: recorded %llu messages to %s\n",
-                 static_cast<unsigned long long>(n), flags_.record.c_str());
+    std::fprintf(stderr, "turf: recorded %llu messages to %s\n", static_cast<unsigned long long>(n),
+                 flags_.record.c_str());
   }
   if (!monitor_) return;
   const monitor::MonitorStats s = monitor_->stats();

@@ -10,27 +10,49 @@ namespace {
 
 using nlohmann::json;
 
-json num() { return {{"type", "number"}}; }
-json integer() { return {{"type", "integer"}}; }
-json boolean() { return {{"type", "boolean"}}; }
-json text() { return {{"type", "string"}}; }
-json bytes() { return {{"type", "string"}, {"contentEncoding", "base64"}}; }
+json num() {
+  return {{"type", "number"}};
+}
+json integer() {
+  return {{"type", "integer"}};
+}
+json boolean() {
+  return {{"type", "boolean"}};
+}
+json text() {
+  return {{"type", "string"}};
+}
+json bytes() {
+  return {{"type", "string"}, {"contentEncoding", "base64"}};
+}
 json object(json properties, const std::string& title = "") {
   json o = {{"type", "object"}, {"properties", std::move(properties)}};
   if (!title.empty()) o["title"] = title;
   return o;
 }
-json array(json items) { return {{"type", "array"}, {"items", std::move(items)}}; }
+json array(json items) {
+  return {{"type", "array"}, {"items", std::move(items)}};
+}
 json enumOf(std::initializer_list<std::pair<const char*, int>> values) {
   json one = json::array();
   for (const auto& [t, v] : values) one.push_back({{"title", t}, {"const", v}});
   return {{"type", "integer"}, {"oneOf", one}};
 }
-json time() { return object({{"sec", integer()}, {"nsec", integer()}}); }
-json vec3() { return object({{"x", num()}, {"y", num()}, {"z", num()}}); }
-json quat() { return object({{"x", num()}, {"y", num()}, {"z", num()}, {"w", num()}}); }
-json pose() { return object({{"position", vec3()}, {"orientation", quat()}}); }
-json color() { return object({{"r", num()}, {"g", num()}, {"b", num()}, {"a", num()}}); }
+json time() {
+  return object({{"sec", integer()}, {"nsec", integer()}});
+}
+json vec3() {
+  return object({{"x", num()}, {"y", num()}, {"z", num()}});
+}
+json quat() {
+  return object({{"x", num()}, {"y", num()}, {"z", num()}, {"w", num()}});
+}
+json pose() {
+  return object({{"position", vec3()}, {"orientation", quat()}});
+}
+json color() {
+  return object({{"r", num()}, {"g", num()}, {"b", num()}, {"a", num()}});
+}
 
 json sceneEntity() {
   const json colors = array(color());
@@ -55,15 +77,15 @@ json sceneEntity() {
                                    {"bottom_scale", num()},
                                    {"top_scale", num()},
                                    {"color", color()}}))},
-       {"lines", array(object({{"type", enumOf({{"LINE_STRIP", 0}, {"LINE_LOOP", 1},
-                                                {"LINE_LIST", 2}})},
-                               {"pose", pose()},
-                               {"thickness", num()},
-                               {"scale_invariant", boolean()},
-                               {"points", points},
-                               {"color", color()},
-                               {"colors", colors},
-                               {"indices", array(integer())}}))},
+       {"lines",
+        array(object({{"type", enumOf({{"LINE_STRIP", 0}, {"LINE_LOOP", 1}, {"LINE_LIST", 2}})},
+                      {"pose", pose()},
+                      {"thickness", num()},
+                      {"scale_invariant", boolean()},
+                      {"points", points},
+                      {"color", color()},
+                      {"colors", colors},
+                      {"indices", array(integer())}}))},
        {"triangles", array(object({{"pose", pose()},
                                    {"points", points},
                                    {"color", color()},
@@ -87,24 +109,37 @@ json sceneEntity() {
 json schemaOf(std::string_view name) {
   const std::string n(name);
   if (name == kCompressedImage)
-    return object({{"timestamp", time()}, {"frame_id", text()}, {"data", bytes()},
-                   {"format", text()}},
-                  n);
+    return object(
+        {{"timestamp", time()}, {"frame_id", text()}, {"data", bytes()}, {"format", text()}}, n);
   if (name == kRawImage)
-    return object({{"timestamp", time()}, {"frame_id", text()}, {"width", integer()},
-                   {"height", integer()}, {"encoding", text()}, {"step", integer()},
+    return object({{"timestamp", time()},
+                   {"frame_id", text()},
+                   {"width", integer()},
+                   {"height", integer()},
+                   {"encoding", text()},
+                   {"step", integer()},
                    {"data", bytes()}},
                   n);
   if (name == kGrid) {
-    const json field =
-        object({{"name", text()}, {"offset", integer()},
-                {"type", enumOf({{"UINT8", 1}, {"INT8", 2}, {"UINT16", 3}, {"INT16", 4},
-                                 {"UINT32", 5}, {"INT32", 6}, {"FLOAT32", 7}, {"FLOAT64", 8}})}});
-    return object({{"timestamp", time()}, {"frame_id", text()}, {"pose", pose()},
+    const json field = object({{"name", text()},
+                               {"offset", integer()},
+                               {"type", enumOf({{"UINT8", 1},
+                                                {"INT8", 2},
+                                                {"UINT16", 3},
+                                                {"INT16", 4},
+                                                {"UINT32", 5},
+                                                {"INT32", 6},
+                                                {"FLOAT32", 7},
+                                                {"FLOAT64", 8}})}});
+    return object({{"timestamp", time()},
+                   {"frame_id", text()},
+                   {"pose", pose()},
                    {"column_count", integer()},
                    {"cell_size", object({{"x", num()}, {"y", num()}})},
-                   {"row_stride", integer()}, {"cell_stride", integer()},
-                   {"fields", array(field)}, {"data", bytes()}},
+                   {"row_stride", integer()},
+                   {"cell_stride", integer()},
+                   {"fields", array(field)},
+                   {"data", bytes()}},
                   n);
   }
   if (name == kSceneUpdate)
@@ -114,47 +149,62 @@ json schemaOf(std::string_view name) {
                    {"entities", array(sceneEntity())}},
                   n);
   if (name == kFrameTransform)
-    return object({{"timestamp", time()}, {"parent_frame_id", text()},
-                   {"child_frame_id", text()}, {"translation", vec3()}, {"rotation", quat()}},
+    return object({{"timestamp", time()},
+                   {"parent_frame_id", text()},
+                   {"child_frame_id", text()},
+                   {"translation", vec3()},
+                   {"rotation", quat()}},
                   n);
   if (name == kLog)
     return object({{"timestamp", time()},
-                   {"level", enumOf({{"UNKNOWN", 0}, {"DEBUG", 1}, {"INFO", 2}, {"WARNING", 3},
-                                     {"ERROR", 4}, {"FATAL", 5}})},
-                   {"message", text()}, {"name", text()}, {"file", text()}, {"line", integer()}},
+                   {"level", enumOf({{"UNKNOWN", 0},
+                                     {"DEBUG", 1},
+                                     {"INFO", 2},
+                                     {"WARNING", 3},
+                                     {"ERROR", 4},
+                                     {"FATAL", 5}})},
+                   {"message", text()},
+                   {"name", text()},
+                   {"file", text()},
+                   {"line", integer()}},
                   n);
   if (name == kAgentTelemetry) {
     const json p2 = object({{"x", num()}, {"y", num()}, {"heading", num()}});
-    return object({{"timestamp", time()},
-                   {"robot", integer()},
-                   {"odometry", p2},
-                   {"command", object({{"vx", num()}, {"vy", num()}, {"omega", num()}})},
-                   {"head", object({{"pan_target", num()}, {"tilt_target", num()},
-                                    {"pan", num()}, {"tilt", num()}})},
-                   {"plan_status", text()},
-                   {"goal_reached", boolean()},
-                   {"path", array(object({{"x", num()}, {"y", num()}}))},
-                   {"obstacles", array(object({{"x", num()}, {"y", num()}, {"r", num()}}))},
-                   {"ball_seen", boolean()},
-                   {"contour", array(integer())},
-                   {"contour_state", array(integer())},
-                   {"frame_sequence", integer()},
-                   {"timings_ms", object({{"vision", num()}, {"plan", num()}, {"total", num()}})},
-                   {"ticks", integer()},
-                   {"frames", integer()},
-                   {"steps", integer()},
-                   {"play_phase", text()}},
-                  n);
+    return object(
+        {{"timestamp", time()},
+         {"robot", integer()},
+         {"odometry", p2},
+         {"command", object({{"vx", num()}, {"vy", num()}, {"omega", num()}})},
+         {"head",
+          object({{"pan_target", num()}, {"tilt_target", num()}, {"pan", num()}, {"tilt", num()}})},
+         {"plan_status", text()},
+         {"goal_reached", boolean()},
+         {"path", array(object({{"x", num()}, {"y", num()}}))},
+         {"obstacles", array(object({{"x", num()}, {"y", num()}, {"r", num()}}))},
+         {"ball_seen", boolean()},
+         {"contour", array(integer())},
+         {"contour_state", array(integer())},
+         {"frame_sequence", integer()},
+         {"timings_ms", object({{"vision", num()}, {"plan", num()}, {"total", num()}})},
+         {"ticks", integer()},
+         {"frames", integer()},
+         {"steps", integer()},
+         {"play_phase", text()}},
+        n);
   }
   if (name == kProprioception)
-    return object({{"timestamp", time()},
-                   {"frame_sequence", integer()},
-                   {"joints", array(num())},
-                   {"imu", object({{"roll", num()}, {"pitch", num()}, {"yaw", num()},
-                                   {"gyro", vec3()}, {"accel", vec3()}, {"valid", boolean()}})},
-                   {"intrinsics", object({{"fx", num()}, {"fy", num()}, {"cx", num()},
-                                          {"cy", num()}})}},
-                  n);
+    return object(
+        {{"timestamp", time()},
+         {"frame_sequence", integer()},
+         {"joints", array(num())},
+         {"imu", object({{"roll", num()},
+                         {"pitch", num()},
+                         {"yaw", num()},
+                         {"gyro", vec3()},
+                         {"accel", vec3()},
+                         {"valid", boolean()}})},
+         {"intrinsics", object({{"fx", num()}, {"fy", num()}, {"cx", num()}, {"cy", num()}})}},
+        n);
   throw std::invalid_argument("no schema named " + n);
 }
 
@@ -238,7 +288,9 @@ std::uint64_t toNs(double t_s) {
 nlohmann::json foxPose(double x_m, double y_m, double heading_rad, double z_m) {
   return {{"position", {{"x", x_m}, {"y", y_m}, {"z", z_m}}},
           {"orientation",
-           {{"x", 0.0}, {"y", 0.0}, {"z", std::sin(0.5 * heading_rad)},
+           {{"x", 0.0},
+            {"y", 0.0},
+            {"z", std::sin(0.5 * heading_rad)},
             {"w", std::cos(0.5 * heading_rad)}}}};
 }
 

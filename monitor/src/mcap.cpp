@@ -118,8 +118,7 @@ std::uint16_t McapWriter::addSchema(const std::string& name, const std::string& 
 }
 
 std::uint16_t McapWriter::addChannel(std::uint16_t schema_id, const std::string& topic,
-                                     const std::string& message_encoding,
-                                     const McapMap& metadata) {
+                                     const std::string& message_encoding, const McapMap& metadata) {
   const auto id = static_cast<std::uint16_t>(channel_records_.size() + 1);
   std::string c;
   putInt<std::uint16_t>(c, id);
@@ -143,8 +142,7 @@ void McapWriter::addMetadata(const std::string& name, const McapMap& metadata) {
   put(r);
 }
 
-void McapWriter::write(std::uint16_t channel_id, std::uint64_t log_time_ns,
-                       std::string_view data) {
+void McapWriter::write(std::uint16_t channel_id, std::uint64_t log_time_ns, std::string_view data) {
   if (closed_) throw McapError(path_ + ": write after close");
   if (!channel_counts_.count(channel_id))
     throw McapError(path_ + ": message on unknown channel " + std::to_string(channel_id));
@@ -421,7 +419,8 @@ McapFile readMcap(const std::string& path) {
   McapFile f;
   Cursor c(std::string_view(bytes).substr(8), 8, path);
   readRecords(c, f, false, path);
-  if (f.complete && (bytes.size() < 16 || std::string_view(bytes).substr(bytes.size() - 8) != kMagic))
+  if (f.complete &&
+      (bytes.size() < 16 || std::string_view(bytes).substr(bytes.size() - 8) != kMagic))
     throw McapError(path + ": missing trailing magic at byte " + std::to_string(bytes.size()));
   return f;
 }

@@ -7,8 +7,7 @@
 namespace turf::monitor {
 
 double SteadyClock::nowS() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 void SteadyClock::waitUntil(double t_s, std::unique_lock<std::mutex>& lock,

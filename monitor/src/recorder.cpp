@@ -13,30 +13,43 @@ using nlohmann::json;
 json lineStrip(const std::vector<Eigen::Vector2d>& pts, const json& colour, double z) {
   json p = json::array();
   for (const auto& q : pts) p.push_back({{"x", q.x()}, {"y", q.y()}, {"z", z}});
-  return {{"type", 0},          {"pose", foxPose(0, 0, 0)}, {"thickness", 0.02},
-          {"scale_invariant", false}, {"points", p}, {"color", colour},
-          {"colors", json::array()}, {"indices", json::array()}};
+  return {{"type", 0},
+          {"pose", foxPose(0, 0, 0)},
+          {"thickness", 0.02},
+          {"scale_invariant", false},
+          {"points", p},
+          {"color", colour},
+          {"colors", json::array()},
+          {"indices", json::array()}};
 }
 
 json entity(double t_s, const std::string& frame, const std::string& id) {
-  json e = {{"timestamp", foxTime(t_s)}, {"frame_id", frame},     {"id", id},
-            {"lifetime", {{"sec", 0}, {"nsec", 0}}}, {"frame_locked", false},
+  json e = {{"timestamp", foxTime(t_s)},
+            {"frame_id", frame},
+            {"id", id},
+            {"lifetime", {{"sec", 0}, {"nsec", 0}}},
+            {"frame_locked", false},
             {"metadata", json::array()}};
-  for (const char* k : {"arrows", "cubes", "spheres", "cylinders", "lines", "triangles", "texts",
-                        "models"})
+  for (const char* k :
+       {"arrows", "cubes", "spheres", "cylinders", "lines", "triangles", "texts", "models"})
     e[k] = json::array();
   return e;
 }
 
 json cylinder(double x, double y, double r, double h, const json& colour) {
-  return {{"pose", foxPose(x, y, 0, 0.5 * h)}, {"size", {{"x", 2 * r}, {"y", 2 * r}, {"z", h}}},
-          {"bottom_scale", 1.0}, {"top_scale", 1.0}, {"color", colour}};
+  return {{"pose", foxPose(x, y, 0, 0.5 * h)},
+          {"size", {{"x", 2 * r}, {"y", 2 * r}, {"z", h}}},
+          {"bottom_scale", 1.0},
+          {"top_scale", 1.0},
+          {"color", colour}};
 }
 
 json transform(double t_s, const std::string& child, const hal::Pose2& p) {
   const json pose = foxPose(p.x_m, p.y_m, p.heading_rad);
-  return {{"timestamp", foxTime(t_s)}, {"parent_frame_id", "field"},
-          {"child_frame_id", child}, {"translation", pose["position"]},
+  return {{"timestamp", foxTime(t_s)},
+          {"parent_frame_id", "field"},
+          {"child_frame_id", child},
+          {"translation", pose["position"]},
           {"rotation", pose["orientation"]}};
 }
 
@@ -113,39 +126,60 @@ void Recorder::onTick(int robot, const agents::TickTelemetry& t) {
   }
   if (framed) {
     const hal::CameraFrame& f = *t.frame;
-    camera = json{{"timestamp", foxTime(f.stamp_s)}, {"frame_id", frame_id + "/camera"},
-                  {"format", "jpeg"}, {"data", base64Encode(encodeJpeg(f))}}
+    camera = json{{"timestamp", foxTime(f.stamp_s)},
+                  {"frame_id", frame_id + "/camera"},
+                  {"format", "jpeg"},
+                  {"data", base64Encode(encodeJpeg(f))}}
                  .dump();
-    raw = json{{"timestamp", foxTime(f.stamp_s)}, {"frame_id", frame_id + "/camera"},
-               {"width", f.width}, {"height", f.height}, {"encoding", "yuyv"},
-               {"step", f.strideBytes()},
-               {"data", base64Encode({reinterpret_cast<const char*>(f.yuyv.data()), f.yuyv.size()})}}
-              .dump();
+    raw =
+        json{{"timestamp", foxTime(f.stamp_s)},
+             {"frame_id", frame_id + "/camera"},
+             {"width", f.width},
+             {"height", f.height},
+             {"encoding", "yuyv"},
+             {"step", f.strideBytes()},
+             {"data", base64Encode({reinterpret_cast<const char*>(f.yuyv.data()), f.yuyv.size()})}}
+            .dump();
     json joints = json::array();
     for (const auto& j : t.sensors.joints) joints.push_back(j.position_rad);
     const hal::ImuSample& imu = t.sensors.imu;
-    proprio = json{{"timestamp", foxTime(ts)},
-                   {"frame_sequence", f.sequence},
-                   {"joints", joints},
-                   {"imu", {{"roll", imu.roll_rad}, {"pitch", imu.pitch_rad}, {"yaw", imu.yaw_rad},
-                            {"gyro", {{"x", imu.gyro_rad_s.x()}, {"y", imu.gyro_rad_s.y()}, {"z", imu.gyro_rad_s.z()}}},
-                            {"accel", {{"x", imu.accel_m_s2.x()}, {"y", imu.accel_m_s2.y()}, {"z", imu.accel_m_s2.z()}}},
-                            {"valid", imu.valid}}},
-                   {"intrinsics", {{"fx", f.intrinsics.fx_px}, {"fy", f.intrinsics.fy_px},
-                                   {"cx", f.intrinsics.cx_px}, {"cy", f.intrinsics.cy_px}}}}
-                  .dump();
+    proprio =
+        json{{"timestamp", foxTime(ts)},
+             {"frame_sequence", f.sequence},
+             {"joints", joints},
+             {"imu",
+              {{"roll", imu.roll_rad},
+               {"pitch", imu.pitch_rad},
+               {"yaw", imu.yaw_rad},
+               {"gyro",
+                {{"x", imu.gyro_rad_s.x()}, {"y", imu.gyro_rad_s.y()}, {"z", imu.gyro_rad_s.z()}}},
+               {"accel",
+                {{"x", imu.accel_m_s2.x()}, {"y", imu.accel_m_s2.y()}, {"z", imu.accel_m_s2.z()}}},
+               {"valid", imu.valid}}},
+             {"intrinsics",
+              {{"fx", f.intrinsics.fx_px},
+               {"fy", f.intrinsics.fy_px},
+               {"cx", f.intrinsics.cx_px},
+               {"cy", f.intrinsics.cy_px}}}}
+            .dump();
     if (t.vision)
-      labels = json{{"timestamp", foxTime(f.stamp_s)}, {"frame_id", frame_id + "/camera"},
-                    {"format", "png"}, {"data", base64Encode(encodeLabels(t.vision->label_a))}}
+      labels = json{{"timestamp", foxTime(f.stamp_s)},
+                    {"frame_id", frame_id + "/camera"},
+                    {"format", "png"},
+                    {"data", base64Encode(encodeLabels(t.vision->label_a))}}
                    .dump();
     if (t.grid && frame_no % 3 == 0) {
       const GridRaster g = rasterGrid(*t.grid);
-      grid = json{{"timestamp", foxTime(ts)}, {"frame_id", frame_id + "/belief"},
-                  {"pose", foxPose(g.x0_m, g.y0_m, 0.0)}, {"column_count", g.columns},
-                  {"cell_size", {{"x", g.cell_m}, {"y", g.cell_m}}}, {"row_stride", g.columns},
+      grid = json{{"timestamp", foxTime(ts)},
+                  {"frame_id", frame_id + "/belief"},
+                  {"pose", foxPose(g.x0_m, g.y0_m, 0.0)},
+                  {"column_count", g.columns},
+                  {"cell_size", {{"x", g.cell_m}, {"y", g.cell_m}}},
+                  {"row_stride", g.columns},
                   {"cell_stride", 1},
                   {"fields", json::array({{{"name", "occupancy"}, {"offset", 0}, {"type", 1}}})},
-                  {"data", base64Encode({reinterpret_cast<const char*>(g.data.data()), g.data.size()})}}
+                  {"data",
+                   base64Encode({reinterpret_cast<const char*>(g.data.data()), g.data.size()})}}
                  .dump();
     }
     const hal::Pose2 start = robots_[static_cast<std::size_t>(robot)].start_in_field;
@@ -157,7 +191,8 @@ void Recorder::onTick(int robot, const agents::TickTelemetry& t) {
     if (t.obstacles)
       for (const auto& o : *t.obstacles) {
         const Eigen::Vector2d c = me.apply(o.centre_in_body);
-        e["cylinders"].push_back(cylinder(c.x(), c.y(), o.radius_m, 0.3, foxColor(1, 0.3, 0.1, 0.5)));
+        e["cylinders"].push_back(
+            cylinder(c.x(), c.y(), o.radius_m, 0.3, foxColor(1, 0.3, 0.1, 0.5)));
       }
     scene = json{{"deletions", json::array()}, {"entities", json::array({e})}}.dump();
     tf = transform(ts, frame_id + "/belief", me).dump();
@@ -191,12 +226,14 @@ void Recorder::recordTruth(const FieldView& v) {
   std::vector<std::string> tfs;
   for (std::size_t i = 0; i < v.truth.size() && i < robots_.size(); ++i) {
     const hal::Pose2& p = v.truth[i];
-    e["cubes"].push_back({{"pose", foxPose(p.x_m, p.y_m, p.heading_rad, 0.15)},
-                          {"size", {{"x", 0.12}, {"y", 0.2}, {"z", 0.3}}},
-                          {"color", robots_[i].agent ? foxColor(0.1, 0.8, 0.2) : foxColor(0.8, 0.2, 0.8)}});
+    e["cubes"].push_back(
+        {{"pose", foxPose(p.x_m, p.y_m, p.heading_rad, 0.15)},
+         {"size", {{"x", 0.12}, {"y", 0.2}, {"z", 0.3}}},
+         {"color", robots_[i].agent ? foxColor(0.1, 0.8, 0.2) : foxColor(0.8, 0.2, 0.8)}});
     tfs.push_back(transform(v.time_s, "robot" + std::to_string(i) + "/truth", p).dump());
   }
-  const std::string scene = json{{"deletions", json::array()}, {"entities", json::array({e})}}.dump();
+  const std::string scene =
+      json{{"deletions", json::array()}, {"entities", json::array({e})}}.dump();
   std::lock_guard<std::mutex> lock(mutex_);
   const std::uint64_t ns = toNs(v.time_s);
   writer_.write(truth_, ns, scene);
@@ -205,9 +242,13 @@ void Recorder::recordTruth(const FieldView& v) {
 }
 
 void Recorder::log(double time_s, int level, const std::string& message) {
-  const std::string m = json{{"timestamp", foxTime(time_s)}, {"level", level}, {"message", message},
-                             {"name", "turf"}, {"file", ""}, {"line", 0}}
-                            .dump();
+  const std::string m = json{
+      {"timestamp", foxTime(time_s)},
+      {"level", level},
+      {"message", message},
+      {"name", "turf"},
+      {"file", ""},
+      {"line", 0}}.dump();
   std::lock_guard<std::mutex> lock(mutex_);
   writer_.write(log_, toNs(time_s), m);
 }

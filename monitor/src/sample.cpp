@@ -48,10 +48,14 @@ nlohmann::json telemetryJson(const agents::TickTelemetry& t, int robot) {
   nlohmann::json j;
   j["timestamp"] = foxTime(b.time_s);
   j["robot"] = robot;
-  j["odometry"] = {{"x", b.odometry.x_m}, {"y", b.odometry.y_m}, {"heading", b.odometry.heading_rad}};
-  j["command"] = {{"vx", b.command.vx_m_s}, {"vy", b.command.vy_m_s}, {"omega", b.command.omega_rad_s}};
-  j["head"] = {{"pan_target", t.head.pan_target_rad}, {"tilt_target", t.head.tilt_target_rad},
-               {"pan", t.head.pan_measured_rad}, {"tilt", t.head.tilt_measured_rad}};
+  j["odometry"] = {
+      {"x", b.odometry.x_m}, {"y", b.odometry.y_m}, {"heading", b.odometry.heading_rad}};
+  j["command"] = {
+      {"vx", b.command.vx_m_s}, {"vy", b.command.vy_m_s}, {"omega", b.command.omega_rad_s}};
+  j["head"] = {{"pan_target", t.head.pan_target_rad},
+               {"tilt_target", t.head.tilt_target_rad},
+               {"pan", t.head.pan_measured_rad},
+               {"tilt", t.head.tilt_measured_rad}};
   j["plan_status"] = planning::toString(b.plan_status);
   j["goal_reached"] = b.goal_reached;
   nlohmann::json path = nlohmann::json::array();
@@ -60,7 +64,8 @@ nlohmann::json telemetryJson(const agents::TickTelemetry& t, int robot) {
   nlohmann::json obstacles = nlohmann::json::array();
   if (t.obstacles)
     for (const auto& o : *t.obstacles)
-      obstacles.push_back({{"x", o.centre_in_body.x()}, {"y", o.centre_in_body.y()}, {"r", o.radius_m}});
+      obstacles.push_back(
+          {{"x", o.centre_in_body.x()}, {"y", o.centre_in_body.y()}, {"r", o.radius_m}});
   j["obstacles"] = std::move(obstacles);
   j["ball_seen"] = b.ball_seen;
   nlohmann::json rows = nlohmann::json::array(), states = nlohmann::json::array();
@@ -71,7 +76,8 @@ nlohmann::json telemetryJson(const agents::TickTelemetry& t, int robot) {
   j["contour"] = std::move(rows);
   j["contour_state"] = std::move(states);
   j["frame_sequence"] = t.frame ? static_cast<long long>(t.frame->sequence) : -1LL;
-  j["timings_ms"] = {{"vision", 1e3 * t.timings.vision_s}, {"plan", 1e3 * t.timings.plan_s},
+  j["timings_ms"] = {{"vision", 1e3 * t.timings.vision_s},
+                     {"plan", 1e3 * t.timings.plan_s},
                      {"total", 1e3 * t.timings.total_s}};
   j["ticks"] = b.ticks;
   j["frames"] = b.frames;
@@ -111,12 +117,18 @@ std::string encodeLabels(const perception::LabelImage& l) {
     for (int col = 0; col < l.width; ++col) {
       const std::uint8_t v = l.at(col, r);
       cv::Vec3b bgr(128, 128, 128);  // unclassified
-      if (v & c::kObstacle) bgr = {40, 40, 40};
-      else if (v & c::kOrange) bgr = {0, 140, 255};
-      else if (v & c::kGoal) bgr = {0, 220, 230};
-      else if (v & c::kRobot) bgr = {200, 0, 200};
-      else if (v & c::kWhite) bgr = {255, 255, 255};
-      else if (v & c::kGreen) bgr = {40, 160, 40};
+      if (v & c::kObstacle)
+        bgr = {40, 40, 40};
+      else if (v & c::kOrange)
+        bgr = {0, 140, 255};
+      else if (v & c::kGoal)
+        bgr = {0, 220, 230};
+      else if (v & c::kRobot)
+        bgr = {200, 0, 200};
+      else if (v & c::kWhite)
+        bgr = {255, 255, 255};
+      else if (v & c::kGreen)
+        bgr = {40, 160, 40};
       img.at<cv::Vec3b>(r, col) = bgr;
     }
   return encode(".png", img, {cv::IMWRITE_PNG_COMPRESSION, 1});

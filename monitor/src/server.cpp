@@ -24,8 +24,7 @@ using nlohmann::json;
 constexpr std::size_t kMaxBody = 512 * 1024;  // a table (256 KiB) and slack
 
 double wallS() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 /// A 4xx/5xx answer with a JSON error body.
@@ -59,7 +58,9 @@ T field(const json& j, const char* name, std::optional<T> fallback = std::nullop
   }
 }
 
-json poseJson(const hal::Pose2& p) { return {p.x_m, p.y_m, p.heading_rad}; }
+json poseJson(const hal::Pose2& p) {
+  return {p.x_m, p.y_m, p.heading_rad};
+}
 json pointsJson(const std::vector<Eigen::Vector2d>& v) {
   json a = json::array();
   for (const auto& q : v) a.push_back({q.x(), q.y()});
@@ -101,7 +102,8 @@ class Monitor::Link final : public agents::TelemetryListener {
   template <typename F>
   auto train(F&& f) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!trainer_) throw BadRequest{409, "robot has no colour table yet (vision off or not started)"};
+    if (!trainer_)
+      throw BadRequest{409, "robot has no colour table yet (vision off or not started)"};
     auto r = f(*trainer_);
     pending_ = trainer_->shared();
     pending_flag_ = true;
@@ -117,7 +119,8 @@ class Monitor::Link final : public agents::TelemetryListener {
   json trainState() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!trainer_) return nullptr;
-    return {{"clicks", trainer_->clicks()}, {"undo", trainer_->undoDepth()},
+    return {{"clicks", trainer_->clicks()},
+            {"undo", trainer_->undoDepth()},
             {"version", table_version_}};
   }
 
@@ -152,7 +155,9 @@ Monitor::Monitor(const MonitorOptions& options, Playback& playback,
   for (std::size_t i = 0; i < n; ++i) beliefs_[i] = robots_[i].start_in_field;
 }
 
-Monitor::~Monitor() { stop(); }
+Monitor::~Monitor() {
+  stop();
+}
 
 agents::TelemetryListener* Monitor::listener(int robot) {
   return links_.at(static_cast<std::size_t>(robot)).get();
@@ -216,8 +221,11 @@ std::string Monitor::stateJson() const {
   return json{{"robots", robots},
               {"selected", selected_.load()},
               {"playback",
-               {{"paused", p.paused}, {"speed", p.speed}, {"sim_time_s", p.sim_time_s},
-                {"ticks", p.ticks}, {"pending_steps", p.pending_steps}}},
+               {{"paused", p.paused},
+                {"speed", p.speed},
+                {"sim_time_s", p.sim_time_s},
+                {"ticks", p.ticks},
+                {"pending_steps", p.pending_steps}}},
               {"monitor",
                {{"updates_sent", s.updates_sent},
                 {"updates_per_s", span > 0 ? (s.updates_sent - 1) / span : 0.0},
@@ -300,9 +308,13 @@ std::string Monitor::updateJson(int robot, std::uint64_t& last_sample_id) {
       }
       if (sample->grid) {
         const GridRaster& g = *sample->grid;
-        im["grid"] = {{"data", base64Encode({reinterpret_cast<const char*>(g.data.data()), g.data.size()})}, {"columns", g.columns},
-                      {"rows", g.rows}, {"cell_m", g.cell_m}, {"x0_m", g.x0_m},
-                      {"y0_m", g.y0_m}};
+        im["grid"] = {
+            {"data", base64Encode({reinterpret_cast<const char*>(g.data.data()), g.data.size()})},
+            {"columns", g.columns},
+            {"rows", g.rows},
+            {"cell_m", g.cell_m},
+            {"x0_m", g.x0_m},
+            {"y0_m", g.y0_m}};
       }
       images = im.dump();
       std::lock_guard<std::mutex> lock(mutex_);
@@ -344,19 +356,20 @@ void Monitor::start() {
       res.set_content(json{{"error", what}}.dump(), "application/json");
     }
   });
-  s.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
-    try {
-      std::rethrow_exception(ep);
-    } catch (const BadRequest& b) {
-      fail(res, b.status, b.message);
-    } catch (const std::invalid_argument& e) {
-      fail(res, 400, e.what());
-    } catch (const std::exception& e) {
-      fail(res, 500, e.what());
-    } catch (...) {
-      fail(res, 500, "internal error");
-    }
-  });
+  s.set_exception_handler(
+      [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+        try {
+          std::rethrow_exception(ep);
+        } catch (const BadRequest& b) {
+          fail(res, b.status, b.message);
+        } catch (const std::invalid_argument& e) {
+          fail(res, 400, e.what());
+        } catch (const std::exception& e) {
+          fail(res, 500, e.what());
+        } catch (...) {
+          fail(res, 500, "internal error");
+        }
+      });
 
   for (const WebAsset& a : webAssets()) {
     const std::string path = std::string("/") + (a.name == std::string("index.html") ? "" : a.name);
@@ -397,30 +410,29 @@ void Monitor::start() {
     res.set_header("Cache-Control", "no-store");
     auto last_version = std::make_shared<std::uint64_t>(~0ULL);
     auto last_sample = std::make_shared<std::uint64_t>(0);
-    res.set_chunked_content_provider(
-        "text/event-stream", [this, robot, last_version, last_sample](size_t, httplib::DataSink& sink) {
-          {
-            std::unique_lock<std::mutex> lock(mutex_);
-            changed_.wait_for(lock, std::chrono::milliseconds(500), [&] {
-              return stopping_.load() || version_ != *last_version;
-            });
-            if (stopping_.load()) return false;
-            if (version_ == *last_version) {
-              lock.unlock();
-              return sink.write(": keep-alive\n\n", 14);
-            }
-            *last_version = version_;
-          }
-          const std::string msg = "data: " + updateJson(robot, *last_sample) + "\n\n";
-          if (!sink.write(msg.data(), msg.size())) return false;
-          std::lock_guard<std::mutex> lock(mutex_);
-          const double now = wallS();
-          if (stats_.updates_sent == 0) stats_.first_update_s = now;
-          stats_.last_update_s = now;
-          ++stats_.updates_sent;
-          stats_.bytes_sent += static_cast<long>(msg.size());
-          return true;
-        });
+    res.set_chunked_content_provider("text/event-stream", [this, robot, last_version, last_sample](
+                                                              size_t, httplib::DataSink& sink) {
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        changed_.wait_for(lock, std::chrono::milliseconds(500),
+                          [&] { return stopping_.load() || version_ != *last_version; });
+        if (stopping_.load()) return false;
+        if (version_ == *last_version) {
+          lock.unlock();
+          return sink.write(": keep-alive\n\n", 14);
+        }
+        *last_version = version_;
+      }
+      const std::string msg = "data: " + updateJson(robot, *last_sample) + "\n\n";
+      if (!sink.write(msg.data(), msg.size())) return false;
+      std::lock_guard<std::mutex> lock(mutex_);
+      const double now = wallS();
+      if (stats_.updates_sent == 0) stats_.first_update_s = now;
+      stats_.last_update_s = now;
+      ++stats_.updates_sent;
+      stats_.bytes_sent += static_cast<long>(msg.size());
+      return true;
+    });
   });
 
   s.Post("/api/control", [this](const httplib::Request& req, httplib::Response& res) {
@@ -472,8 +484,8 @@ void Monitor::start() {
     if (c.col < 0 || c.row < 0 || c.col >= c.frame->width || c.row >= c.frame->height)
       throw BadRequest{400, "pixel outside the " + std::to_string(c.frame->width) + "x" +
                                 std::to_string(c.frame->height) + " frame"};
-    const int pixels = links_[static_cast<std::size_t>(robot)]->train(
-        [&](TableTrainer& t) { return t.click(c); });
+    const int pixels =
+        links_[static_cast<std::size_t>(robot)]->train([&](TableTrainer& t) { return t.click(c); });
     res.set_content(json{{"region_pixels", pixels},
                          {"train", links_[static_cast<std::size_t>(robot)]->trainState()}}
                         .dump(),
@@ -485,20 +497,20 @@ void Monitor::start() {
     const int robot = robotOf(field<int>(j, "robot"));
     const bool undone =
         links_[static_cast<std::size_t>(robot)]->train([](TableTrainer& t) { return t.undo(); });
-    res.set_content(json{{"undone", undone},
-                         {"train", links_[static_cast<std::size_t>(robot)]->trainState()}}
-                        .dump(),
-                    "application/json");
+    res.set_content(
+        json{{"undone", undone}, {"train", links_[static_cast<std::size_t>(robot)]->trainState()}}
+            .dump(),
+        "application/json");
   });
 
   s.Get("/api/table", [this, robotParam](const httplib::Request& req, httplib::Response& res) {
     const int robot = robotParam(req);
     const auto table = links_[static_cast<std::size_t>(robot)]->table();
-    res.set_header("Content-Disposition", "attachment; filename=\"robot" +
-                                              std::to_string(robot) + ".lut\"");
-    res.set_content(std::string(reinterpret_cast<const char*>(table->data()),
-                                perception::ColorTable::kSize),
-                    "application/octet-stream");
+    res.set_header("Content-Disposition",
+                   "attachment; filename=\"robot" + std::to_string(robot) + ".lut\"");
+    res.set_content(
+        std::string(reinterpret_cast<const char*>(table->data()), perception::ColorTable::kSize),
+        "application/octet-stream");
   });
 
   s.Post("/api/table", [this, robotParam](const httplib::Request& req, httplib::Response& res) {
@@ -513,10 +525,10 @@ void Monitor::start() {
       tr.load(t);
       return 0;
     });
-    res.set_content(json{{"loaded", true},
-                         {"train", links_[static_cast<std::size_t>(robot)]->trainState()}}
-                        .dump(),
-                    "application/json");
+    res.set_content(
+        json{{"loaded", true}, {"train", links_[static_cast<std::size_t>(robot)]->trainState()}}
+            .dump(),
+        "application/json");
   });
 
   s.Post("/api/table/save", [this, robotOf](const httplib::Request& req, httplib::Response& res) {
@@ -524,11 +536,13 @@ void Monitor::start() {
     const int robot = robotOf(field<int>(j, "robot"));
     const std::string name = field<std::string>(j, "name");
     if (options_.table_dir.empty())
-      throw BadRequest{403, "saving on the server is off (start with --monitor-dir DIR); "
-                            "use the download instead"};
+      throw BadRequest{403,
+                       "saving on the server is off (start with --monitor-dir DIR); "
+                       "use the download instead"};
     const bool plain = !name.empty() && name.size() <= 100 &&
-                       name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                              "0123456789._-") == std::string::npos &&
+                       name.find_first_not_of(
+                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                           "0123456789._-") == std::string::npos &&
                        name.front() != '.';
     if (!plain) throw BadRequest{400, "name must be a plain file name ([A-Za-z0-9._-], no path)"};
     const std::string path = (std::filesystem::path(options_.table_dir) / name).string();
@@ -536,10 +550,9 @@ void Monitor::start() {
     res.set_content(json{{"saved", path}}.dump(), "application/json");
   });
 
-  const int port = options_.port == 0 ? s.bind_to_any_port(options_.address)
-                                      : (s.bind_to_port(options_.address, options_.port)
-                                             ? options_.port
-                                             : -1);
+  const int port = options_.port == 0
+                       ? s.bind_to_any_port(options_.address)
+                       : (s.bind_to_port(options_.address, options_.port) ? options_.port : -1);
   if (port <= 0)
     throw std::runtime_error("monitor: cannot listen on " + options_.address + ":" +
                              std::to_string(options_.port));

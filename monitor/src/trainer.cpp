@@ -11,7 +11,8 @@ namespace {
 /// Table index of pixel (col, row): its Y with its pair's U and V.
 std::uint32_t pixelIndex(const hal::CameraFrame& f, int col, int row) {
   const std::uint8_t* p = f.yuyv.data() + (static_cast<std::size_t>(row) * f.width + col) * 2;
-  const std::uint8_t* pair = f.yuyv.data() + (static_cast<std::size_t>(row) * f.width + (col & ~1)) * 2;
+  const std::uint8_t* pair =
+      f.yuyv.data() + (static_cast<std::size_t>(row) * f.width + (col & ~1)) * 2;
   return perception::ColorTable::index(p[0], pair[1], pair[3]);
 }
 

@@ -56,7 +56,7 @@ struct TickTelemetry {
   /// The colour table the frame was labelled with; null with vision off.
   const perception::ColorTable* colour_table = nullptr;
   HeadAngles head;       ///< head targets and readings
-  StageTimings timings;   ///< where the tick's wall time went
+  StageTimings timings;  ///< where the tick's wall time went
 };
 
 /// Receives an agent's telemetry. Called on the agent's thread, inside Agent::tick(); must not

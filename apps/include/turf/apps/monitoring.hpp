@@ -21,13 +21,13 @@ namespace turf::apps {
 
 /// The monitor and recording flags of `turf run`, `turf match`, `turf hw run`.
 struct MonitorFlags {
-  bool monitor = false;         ///< --monitor given
-  std::string address_port;     ///< its value: ADDR:PORT, :PORT, PORT or empty (127.0.0.1:0)
-  bool monitor_exit = false;    ///< --monitor-exit: stop serving when the run ends
-  bool paused = false;          ///< --monitor-paused: start paused
-  double speed = 0.0;           ///< --monitor-speed: x real time, 0 = as fast as possible
-  std::string table_dir;        ///< --monitor-dir: where the page may save tables
-  std::string record;           ///< --record FILE.mcap
+  bool monitor = false;       ///< --monitor given
+  std::string address_port;   ///< its value: ADDR:PORT, :PORT, PORT or empty (127.0.0.1:0)
+  bool monitor_exit = false;  ///< --monitor-exit: stop serving when the run ends
+  bool paused = false;        ///< --monitor-paused: start paused
+  double speed = 0.0;         ///< --monitor-speed: x real time, 0 = as fast as possible
+  std::string table_dir;      ///< --monitor-dir: where the page may save tables
+  std::string record;         ///< --record FILE.mcap
 };
 
 /// Parses ADDR:PORT (":PORT", "PORT" or "" allowed; default 127.0.0.1:0); throws

@@ -8,19 +8,18 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace turf::monitor {
 
 /// The schema names turf writes.
 inline constexpr const char* kCompressedImage = "foxglove.CompressedImage";
-inline constexpr const char* kRawImage = "foxglove.RawImage";  ///< see kCompressedImage
-inline constexpr const char* kGrid = "foxglove.Grid";          ///< see kCompressedImage
-inline constexpr const char* kSceneUpdate = "foxglove.SceneUpdate";  ///< see kCompressedImage
+inline constexpr const char* kRawImage = "foxglove.RawImage";              ///< see kCompressedImage
+inline constexpr const char* kGrid = "foxglove.Grid";                      ///< see kCompressedImage
+inline constexpr const char* kSceneUpdate = "foxglove.SceneUpdate";        ///< see kCompressedImage
 inline constexpr const char* kFrameTransform = "foxglove.FrameTransform";  ///< see above
 inline constexpr const char* kLog = "foxglove.Log";                        ///< see above
 inline constexpr const char* kAgentTelemetry = "turf.AgentTelemetry";      ///< turf's own

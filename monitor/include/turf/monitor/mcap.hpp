@@ -87,31 +87,31 @@ class McapWriter {
 
 /// A schema read back.
 struct McapSchema {
-  std::uint16_t id = 0;   ///< schema id
-  std::string name;       ///< e.g. "foxglove.CompressedImage"
-  std::string encoding;   ///< e.g. "jsonschema"
-  std::string data;       ///< schema text
+  std::uint16_t id = 0;  ///< schema id
+  std::string name;      ///< e.g. "foxglove.CompressedImage"
+  std::string encoding;  ///< e.g. "jsonschema"
+  std::string data;      ///< schema text
 };
 
 /// A channel read back.
 struct McapChannel {
-  std::uint16_t id = 0;         ///< channel id
-  std::uint16_t schema_id = 0;  ///< its schema (0: none)
-  std::string topic;            ///< e.g. "/robot0/camera"
-  std::string message_encoding; ///< e.g. "json"
-  McapMap metadata;             ///< its metadata
+  std::uint16_t id = 0;          ///< channel id
+  std::uint16_t schema_id = 0;   ///< its schema (0: none)
+  std::string topic;             ///< e.g. "/robot0/camera"
+  std::string message_encoding;  ///< e.g. "json"
+  McapMap metadata;              ///< its metadata
 };
 
 /// A message read back.
 struct McapMessage {
-  std::uint16_t channel_id = 0;  ///< its channel
-  std::uint64_t log_time_ns = 0; ///< log time
-  std::string data;              ///< payload
+  std::uint16_t channel_id = 0;   ///< its channel
+  std::uint64_t log_time_ns = 0;  ///< log time
+  std::string data;               ///< payload
 };
 
 /// Everything a file holds, messages in file order.
 struct McapFile {
-  std::string library;                       ///< Header library
+  std::string library;                            ///< Header library
   std::map<std::uint16_t, McapSchema> schemas;    ///< by id
   std::map<std::uint16_t, McapChannel> channels;  ///< by id
   std::vector<McapMessage> messages;              ///< in file order

@@ -33,12 +33,12 @@ class SteadyClock final : public Clock {
 
 /// What the page shows of the run control.
 struct PlaybackState {
-  bool paused = false;       ///< waiting for step or resume
-  double speed = 0.0;        ///< x real time; 0 = as fast as possible
-  double sim_time_s = 0.0;   ///< time of the last tick let through
-  long ticks = 0;            ///< ticks let through
-  long pending_steps = 0;    ///< steps granted while paused, not yet run
-  bool quit = false;         ///< the run was asked to end
+  bool paused = false;      ///< waiting for step or resume
+  double speed = 0.0;       ///< x real time; 0 = as fast as possible
+  double sim_time_s = 0.0;  ///< time of the last tick let through
+  long ticks = 0;           ///< ticks let through
+  long pending_steps = 0;   ///< steps granted while paused, not yet run
+  bool quit = false;        ///< the run was asked to end
 };
 
 /// The run control. Thread-safe.

@@ -6,10 +6,9 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "turf/agents/telemetry.hpp"
 #include "turf/agents/vision.hpp"
@@ -33,14 +32,14 @@ GridRaster rasterGrid(const perception::OccupancyGrid& grid);
 
 /// One tick of one robot as kept by the monitor; frames and vision only on camera ticks.
 struct RobotSample {
-  int robot = 0;                                   ///< agent index
-  double time_s = 0.0;                             ///< robot time
-  nlohmann::json vars;                             ///< the variables (telemetryJson())
-  std::shared_ptr<const hal::CameraFrame> frame;   ///< the frame of this tick, if any
+  int robot = 0;                                       ///< agent index
+  double time_s = 0.0;                                 ///< robot time
+  nlohmann::json vars;                                 ///< the variables (telemetryJson())
+  std::shared_ptr<const hal::CameraFrame> frame;       ///< the frame of this tick, if any
   std::shared_ptr<const agents::VisionOutput> vision;  ///< its vision output, if any
-  std::shared_ptr<const GridRaster> grid;          ///< the grid (kept on camera ticks)
-  std::vector<Eigen::Vector2d> path_in_field;      ///< planned path, field frame
-  hal::Pose2 belief_in_field;                      ///< believed pose, field frame
+  std::shared_ptr<const GridRaster> grid;              ///< the grid (kept on camera ticks)
+  std::vector<Eigen::Vector2d> path_in_field;          ///< planned path, field frame
+  hal::Pose2 belief_in_field;                          ///< believed pose, field frame
 };
 
 /// The agent's variables of a tick as a turf.AgentTelemetry JSON object (foxglove.hpp):
@@ -50,8 +49,8 @@ nlohmann::json telemetryJson(const agents::TickTelemetry& tick, int robot);
 
 /// The tick copied for the monitor (with `with_images`: frame, vision output and grid when the
 /// tick had a frame). `start_in_field` maps the beliefs into the field frame.
-RobotSample sampleOf(const agents::TickTelemetry& tick, int robot,
-                     const hal::Pose2& start_in_field, bool with_images);
+RobotSample sampleOf(const agents::TickTelemetry& tick, int robot, const hal::Pose2& start_in_field,
+                     bool with_images);
 
 /// JPEG (quality 0-100) of a YUYV frame, converted to colour.
 std::string encodeJpeg(const hal::CameraFrame& frame, int quality = 80);

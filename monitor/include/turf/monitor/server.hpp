@@ -51,13 +51,13 @@ struct MonitorRobot {
 
 /// Ground truth of the field for the field view (built by the application from the world).
 struct FieldView {
-  double time_s = 0.0;                       ///< simulation time
-  double length_m = 9.0;                     ///< field length
-  double width_m = 6.0;                      ///< field width
-  Eigen::Vector2d centre_m{0.0, 0.0};        ///< field centre (the view's centre)
-  std::vector<hal::Pose2> truth;             ///< per robot (MonitorRobot order)
-  std::optional<Eigen::Vector2d> ball;       ///< the ball, if any
-  std::vector<Eigen::Vector3d> posts;        ///< obstacle posts (x, y, radius), m
+  double time_s = 0.0;                  ///< simulation time
+  double length_m = 9.0;                ///< field length
+  double width_m = 6.0;                 ///< field width
+  Eigen::Vector2d centre_m{0.0, 0.0};   ///< field centre (the view's centre)
+  std::vector<hal::Pose2> truth;        ///< per robot (MonitorRobot order)
+  std::optional<Eigen::Vector2d> ball;  ///< the ball, if any
+  std::vector<Eigen::Vector3d> posts;   ///< obstacle posts (x, y, radius), m
 };
 
 /// What the monitor measured (for the printed figures).
