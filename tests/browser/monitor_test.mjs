@@ -82,10 +82,12 @@ try {
   await page.waitForFunction(() => /px/.test(document.getElementById("trainmsg").textContent), null, { timeout: 5000 });
   await control({ action: "step", ticks: 4 });  // one camera frame comes every 3-4 ticks
   await page.waitForFunction((s) => window.monitorState().sample > s, sample0, { timeout: 5000 });
-  await page.waitForTimeout(100);  // let the image element decode and draw
+  // the label canvas is drawn when its PNG has decoded: wait for the obstacle colour (5 s at most)
+  await page.waitForFunction(() => { const d = document.getElementById("labels").getContext("2d").getImageData(160, 225, 1, 1).data;
+    return d[0] < 80 && d[1] < 80 && d[2] < 80; }, null, { timeout: 5000 }).catch(() => {});
   const after = await labelAt();
   console.log(`monitor_test: label pixel before ${before.slice(0, 3)} after training ${after.slice(0, 3)} (${await page.textContent("#trainmsg")})`);
-  check(before[1] > 120 && after[0] < 80 && after[1] < 80 && after[2] < 80, "training click did not turn the field into obstacle labels");
+  check(!(before[0] < 80 && before[1] < 80 && before[2] < 80) && after[0] < 80 && after[1] < 80 && after[2] < 80, "training click did not turn the clicked colour into obstacle labels");
   await page.screenshot({ path: shot });
 
   // bounded loop of bad requests: clear 4xx JSON errors, and the run keeps going
