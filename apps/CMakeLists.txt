@@ -9,13 +9,14 @@ add_library(turf_apps
   src/experiment_run.cpp
   src/game_control.cpp
   src/hw_run.cpp
+  src/monitoring.cpp
   src/perception_eval.cpp
   src/serial_bus_bridge.cpp
 )
 add_library(turf::apps ALIAS turf_apps)
 target_include_directories(turf_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(turf_apps
-  PUBLIC turf_scenarios turf_hal_dynamixel turf_hal_gamecontroller
+  PUBLIC turf_scenarios turf_monitor turf_hal_dynamixel turf_hal_gamecontroller
   PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs turf_warnings)
 
 add_executable(turf
@@ -28,6 +29,7 @@ add_executable(turf
   cli/cmd_match.cpp
   cli/cmd_params.cpp
   cli/cmd_perception_eval.cpp
+  cli/cmd_replay.cpp
   cli/cmd_run.cpp
 )
 target_link_libraries(turf PRIVATE turf_apps CLI11::CLI11 opencv_core opencv_imgproc

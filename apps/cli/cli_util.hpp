@@ -4,10 +4,12 @@
 // written).
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
 
 #include "turf/apps/data_paths.hpp"
+#include "turf/apps/monitoring.hpp"
 #include "turf/core/error.hpp"
 #include "turf/core/params.hpp"
 #include "turf/scenarios/scenario.hpp"
@@ -63,5 +65,9 @@ inline constexpr const char* kCameraHelp =
 
 /// Applies a --camera value ("" = keep the scenario's); throws core::ConfigError otherwise.
 void applyCameraFlag(scenarios::Scenario& scenario, const std::string& text);
+
+/// Adds --monitor [ADDR:PORT], --monitor-exit, --monitor-paused, --monitor-speed,
+/// --monitor-dir and --record FILE.mcap to `cmd`, filling `flags` when parsed.
+void addMonitorFlags(CLI::App* cmd, apps::MonitorFlags& flags);
 
 }  // namespace turf::cli
