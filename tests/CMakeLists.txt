@@ -45,6 +45,7 @@ set(TURF_TEST_SOURCES
   scenarios/serial_bus_episode_test.cpp
   scenarios/shipped_colour_table_test.cpp
   scenarios/trajectory_compare_test.cpp
+  scenarios/walk_realism_scenario_test.cpp
   world/dynamic_agent_test.cpp
   world/dynamic_humanoid_test.cpp
   world/world_contact_test.cpp
@@ -52,6 +53,7 @@ set(TURF_TEST_SOURCES
   world/world_kinematic_test.cpp
   world/world_render_test.cpp
   world/world_walk_odometry_test.cpp
+  world/world_walk_realism_test.cpp
 )
 # Guard: a test file that exists but is not listed would silently never run.
 file(GLOB_RECURSE TURF_TEST_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS

@@ -29,6 +29,9 @@ std::vector<Section> sections() {
   out.push_back({"ball", world::ballSpecParamSchema().describe()});
   out.push_back({"physics", world::physicsParamSchema().describe()});
   out.push_back({"dynamics (robots of the dynamic tier)", world::dynamicsParamSchema().describe()});
+  out.push_back({"walk_realism (kinematic robots; or ideal | realistic)",
+                 world::walkRealismParamSchema().describe()});
+  out.push_back({"latency (or none | realistic)", world::latencyParamSchema().describe()});
   out.push_back({"match.rules", scenarios::matchRulesParamSchema().describe()});
   out.push_back({"movers[]", scenarios::moverParamSchema().describe()});
   for (const auto& e : agents::plannerRegistry().entries())

@@ -256,6 +256,48 @@ void readMatch(Reader r, MatchSpec& m, const world::FieldSpec& field) {
   (void)field;
 }
 
+/// `walk_realism: ideal | realistic` or a map of walkRealismParamSchema keys, optionally
+/// starting from a `preset:` (ideal when none is given).
+void readWalkRealism(Reader& r, world::WalkRealismSpec& w) {
+  const std::string key = "walk_realism";
+  if (!r.has(key)) return r.accept(key);
+  const YAML::Node n = r.node()[key];
+  const auto preset = [&](Reader& at, const std::string& k, const std::string& name) {
+    const std::optional<world::WalkRealismSpec> p = world::walkRealismPreset(name);
+    if (!p) at.fail("unknown walk realism '" + name + "' (known: ideal, realistic, or a map)", k);
+    return *p;
+  };
+  if (n.IsScalar()) {
+    w = preset(r, key, r.required<std::string>(key));
+    return;
+  }
+  Reader m = r.child(key);
+  if (m.has("preset")) w = preset(m, "preset", m.required<std::string>("preset"));
+  m.accept("preset");
+  readParams(m, world::walkRealismParamSchema(), w, {"preset"});
+}
+
+/// `latency: none | realistic` or a map of latencyParamSchema keys, optionally starting from a
+/// `preset:`.
+void readLatency(Reader& r, world::LatencySpec& l) {
+  const std::string key = "latency";
+  if (!r.has(key)) return r.accept(key);
+  const YAML::Node n = r.node()[key];
+  const auto preset = [&](Reader& at, const std::string& k, const std::string& name) {
+    const std::optional<world::LatencySpec> p = world::latencyPreset(name);
+    if (!p) at.fail("unknown latency '" + name + "' (known: none, realistic, or a map)", k);
+    return *p;
+  };
+  if (n.IsScalar()) {
+    l = preset(r, key, r.required<std::string>(key));
+    return;
+  }
+  Reader m = r.child(key);
+  if (m.has("preset")) l = preset(m, "preset", m.required<std::string>("preset"));
+  m.accept("preset");
+  readParams(m, world::latencyParamSchema(), l, {"preset"});
+}
+
 /// `fidelity: kinematic | dynamic` (architecture.md, "Fidelity tiers").
 world::Fidelity readFidelity(Reader& r) {
   const std::string text = r.optional<std::string>("fidelity", "kinematic");
@@ -440,6 +482,8 @@ Scenario parseRoot(const YAML::Node& root, const std::string& file) {
     readParams(d, world::dynamicsParamSchema(), s.world.dynamics);
   }
   r.accept("dynamics");
+  readWalkRealism(r, s.world.walk_realism);
+  readLatency(r, s.world.latency);
   const std::vector<YAML::Node> movers = r.sequence("movers");
   if (movers.size() > kMaxMovers)
     r.fail("at most " + std::to_string(kMaxMovers) + " movers", "movers");

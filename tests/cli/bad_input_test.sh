@@ -61,6 +61,18 @@ printf '%sepisode:\n  duration_s: 1e9\n' "$minimal" > "$work/long.yaml"
 printf '%sfidelity: dynamic\ndynamics: {mass_scale: -2}\n' "$minimal" > "$work/neg_mass.yaml"
 printf '%sbehaviour: dribble\n' "$minimal" > "$work/dribble_no_ball.yaml"
 printf 'name: t\ngoal: [3, 0]\nstarts:\n  a: {at: [0, 0], ball: [0.3, 0, 1]}\nball: {at: [0.3, 0]}\n' > "$work/start_ball.yaml"
+printf '%swalk_realism: {foot_length_std_m: 0.5}\n' "$minimal" > "$work/foot_std.yaml"
+printf '%swalk_realism: {foot_lenght_std_m: 0.01}\n' "$minimal" > "$work/foot_typo.yaml"
+printf '%swalk_realism: sloppy\n' "$minimal" > "$work/realism_name.yaml"
+printf '%swalk_realism: {turn_slip: 1.5}\n' "$minimal" > "$work/slip.yaml"
+printf '%slatency: {camera_ticks: -1}\n' "$minimal" > "$work/neg_ticks.yaml"
+printf '%slatency: {servo_delay_s: -0.01}\n' "$minimal" > "$work/neg_delay.yaml"
+printf '%slatency: {camera_tick: 2}\n' "$minimal" > "$work/latency_typo.yaml"
+hdr='t_s,x_m,y_m,heading_rad,odom_x_m,odom_y_m,odom_heading_rad'
+printf '%s\n0,0,0,0,0,0,0\n1,1,0,0,1,0,0\n' "$hdr" > "$work/log_a.csv"
+printf '%s\n5,0,0,0,0,0,0\n6,1,0,0,1,0,0\n' "$hdr" > "$work/log_late.csv"
+printf '%s\n1,0,0,0,0,0,0\n0.5,1,0,0,1,0,0\n2,1,0,0,1,0,0\n' "$hdr" > "$work/log_unsorted.csv"
+printf 't_s,x_m,y_m,heading_rad\n0,0,0,0\n1,1,0,0\n' > "$work/log_no_odom.csv"
 touch "$work/a_file"
 
 expect_refusal "duplicate key"            "dup_key.yaml:7:" "duplicate key 'agent.planner'" -- run "$work/dup_key.yaml"
@@ -96,6 +108,16 @@ expect_refusal "--behaviour without ball" "needs a ball" -- run --behaviour drib
 expect_refusal "dribble without a ball"   "dribble_no_ball.yaml:5:" "dribbling needs a ball" -- run "$work/dribble_no_ball.yaml"
 expect_refusal "start ball of 3 numbers"  "start_ball.yaml:4:" "starts.a.ball" -- run "$work/start_ball.yaml"
 expect_refusal "negative mass (dynamic)"  "neg_mass.yaml:6:" "dynamics.mass_scale" -- run "$work/neg_mass.yaml"
+expect_refusal "foot error 0.5 m"         "foot_std.yaml:5:" "walk_realism.foot_length_std_m" "out of range" -- run "$work/foot_std.yaml"
+expect_refusal "walk realism typo"        "foot_typo.yaml:5:" "walk_realism.foot_lenght_std_m" "foot_length_std_m" -- run "$work/foot_typo.yaml"
+expect_refusal "walk realism unknown"     "realism_name.yaml:5:" "unknown walk realism 'sloppy'" -- run "$work/realism_name.yaml"
+expect_refusal "turn slip 1.5"            "slip.yaml:5:" "walk_realism.turn_slip" -- run "$work/slip.yaml"
+expect_refusal "negative camera latency"  "neg_ticks.yaml:5:" "latency.camera_ticks" -- run "$work/neg_ticks.yaml"
+expect_refusal "negative servo delay"     "neg_delay.yaml:5:" "latency.servo_delay_s" -- run "$work/neg_delay.yaml"
+expect_refusal "latency typo"             "latency_typo.yaml:5:" "latency.camera_tick" "camera_ticks" -- run "$work/latency_typo.yaml"
+expect_refusal "compare: no common span"  "no common time span" "log_late.csv" -- compare "$work/log_a.csv" "$work/log_late.csv"
+expect_refusal "compare: unsorted times"  "log_unsorted.csv:3:" "strictly increase" -- compare "$work/log_a.csv" "$work/log_unsorted.csv"
+expect_refusal "compare: missing columns" "log_no_odom.csv:1:" "missing column(s) 'odom_x_m'" -- compare "$work/log_a.csv" "$work/log_no_odom.csv" --b-trajectory odometry
 expect_refusal "--frames-every alone"     "--frames-every" "--frames" -- run --frames-every 2
 expect_refusal "unknown start"            "no start named 'nowhere'" "center" -- run --start nowhere
 expect_refusal "bad flag"                 "--bogus" -- run --bogus

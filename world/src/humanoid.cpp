@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rng.hpp"
+
 namespace turf::world::detail {
 namespace {
 
@@ -36,6 +38,41 @@ hal::Pose3 flatBetween(const hal::Pose3& a, const hal::Pose3& b, double s) {
       Eigen::AngleAxisd(yaw_a + s * hal::wrapAngle(yaw_b - yaw_a), Eigen::Vector3d::UnitZ())
           .toRotationMatrix();
   return out;
+}
+
+/// Zero-mean Gaussian sample; exactly 0 (and no draw) when the deviation is not positive.
+double gaussian(std::mt19937_64& rng, double sigma) {
+  if (!(sigma > 0.0)) return 0.0;
+  return std::normal_distribution<double>(0.0, sigma)(rng);
+}
+
+/// A flat ground pose (x, y, yaw).
+hal::Pose3 groundPose(double x_m, double y_m, double yaw_rad) {
+  hal::Pose3 p = hal::Pose3::Identity();
+  p.translation() = Eigen::Vector3d(x_m, y_m, 0.0);
+  p.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return p;
+}
+
+/// Stance width changes up to this much count as part of a turn (the walk widens its stance
+/// a little, about 2 mm, while turning in place), m.
+constexpr double kTurnWidthSlack_m = 0.005;
+
+/// Share of turning in a step, in [0, 1]: 1 when the new sole's pose relative to the old one
+/// (`dx`, `dy`, `dyaw`) is a pure turn about the point midway between the feet of a stance
+/// 2 * `foot_y_m` wide, 0 for a step without turn. The rest of the displacement is walking
+/// (sideways only beyond kTurnWidthSlack_m); the turn counts as the arc its lever (foot_y_m)
+/// sweeps.
+double turnShare(double dx, double dy, double dyaw, double foot_y_m) {
+  const double side = dy >= 0.0 ? 1.0 : -1.0;  // the new sole is left (+) or right of the old
+  const Eigen::Vector2d centre(0.0, side * foot_y_m);
+  const Eigen::Vector2d pure_turn =
+      centre + Eigen::Rotation2Dd(dyaw) * Eigen::Vector2d(0.0, side * foot_y_m);
+  const double sideways_m = std::max(0.0, std::abs(dy - pure_turn.y()) - kTurnWidthSlack_m);
+  const double walked_m = std::hypot(dx - pure_turn.x(), sideways_m);
+  const double turned_m = std::abs(dyaw) * foot_y_m;
+  if (turned_m + walked_m <= 0.0) return 0.0;
+  return turned_m / (turned_m + walked_m);
 }
 
 }  // namespace
@@ -139,7 +176,36 @@ void Humanoid::switchStanceIfOtherSoleLower() {
   // Where the other sole would be had the old stance foot carried the body all tick.
   const hal::Pose3 carried = stance_sole_in_world_ * stance_sole.inverse() * other_sole;
   stance_ = otherSide(stance_);
-  stance_sole_in_world_ = flatBetween(other_sole_in_world_, carried, level);
+  stance_sole_in_world_ = withPlacementError(flatBetween(other_sole_in_world_, carried, level));
+  ++planted_steps_;
+}
+
+void Humanoid::setWalkRealism(const WalkRealismSpec& spec, std::uint64_t world_seed,
+                              int robot_index) {
+  realism_ = spec;
+  foot_rng_ = makeStream(world_seed, robot_index, RngPurpose::FootPlacement);
+  slip_rng_ = makeStream(world_seed, robot_index, RngPurpose::TurnSlip);
+  std::mt19937_64 scale_rng = makeStream(world_seed, robot_index, RngPurpose::StepScale);
+  step_scale_ = 1.0 + gaussian(scale_rng, spec.step_scale_std);
+}
+
+hal::Pose3 Humanoid::withPlacementError(const hal::Pose3& planted) {
+  if (!realism_.enabled()) return planted;
+  // the step: the new sole in the frame of the old stance sole (both flat)
+  const hal::Pose3 rel = stance_sole_in_world_.inverse() * planted;
+  const double dx = rel.translation().x(), dy = rel.translation().y();
+  const double dyaw = std::atan2(rel.linear()(1, 0), rel.linear()(0, 0));
+  double achieved_yaw = dyaw;
+  if (realism_.turn_slip > 0.0 || realism_.turn_slip_std > 0.0) {
+    const double slip =
+        std::clamp(realism_.turn_slip + gaussian(slip_rng_, realism_.turn_slip_std), 0.0, 1.0);
+    achieved_yaw = dyaw * (1.0 - turnShare(dx, dy, dyaw, stand_.foot_y_m) * slip);
+  }
+  // draw order fixed: length, width, turn (a zero deviation draws nothing)
+  const double ex = gaussian(foot_rng_, realism_.foot_length_std_m);
+  const double ey = gaussian(foot_rng_, realism_.foot_width_std_m);
+  const double eyaw = gaussian(foot_rng_, realism_.foot_turn_std_rad);
+  return stance_sole_in_world_ * groundPose(step_scale_ * dx + ex, dy + ey, achieved_yaw + eyaw);
 }
 
 void Humanoid::pose() {

@@ -14,9 +14,16 @@
 // body; a swing foot that lands below the stance sole lands partway through the tick.
 // (Planting the new sole where the moved legs put it instead, with the former 2 mm threshold
 // hit two ticks into the lift, cost about 3% of every step, turn and sidestep.)
+// Walk realism (WalkRealismSpec, off by default): at the stance switch the new sole's pose
+// relative to the old stance sole is perturbed before it is planted (step length scale and
+// error, width error, turn slip and turn error), so the body no longer moves exactly as the
+// walk's odometry says; the old stance foot, now lifting, follows by forward kinematics (it
+// slid on the carpet). Model and the source of the "realistic" numbers: docs/walk_realism.md.
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <random>
 
 #include "body.hpp"
 #include "turf/hal/kinematics.hpp"
@@ -67,6 +74,13 @@ class Humanoid final : public Body {
   /// True between knockDown() and standUp().
   bool down() const { return down_; }
 
+  /// Turns walk realism on (WalkRealismSpec): from now on each newly planted sole lands with
+  /// the spec's seeded errors; the streams derive from `world_seed` and `robot_index`. The
+  /// per-episode step scale is drawn here, once.
+  void setWalkRealism(const WalkRealismSpec& spec, std::uint64_t world_seed, int robot_index);
+  /// Number of stance switches (planted steps) since construction.
+  long plantedSteps() const { return planted_steps_; }
+
   /// Actual joint positions, rad.
   const JointArray& positions() const override { return q_; }
   /// Joint velocities over the last tick, rad/s.
@@ -91,6 +105,7 @@ class Humanoid final : public Body {
   void pose();
   void switchStanceIfOtherSoleLower();
   hal::Pose3 soleInTorso(hal::Side side) const;
+  hal::Pose3 withPlacementError(const hal::Pose3& planted);
 
   hal::RobotModel model_;
   hal::Kinematics kin_;
@@ -106,6 +121,11 @@ class Humanoid final : public Body {
   hal::LinkPoses links_in_world_{};
   StandSpec stand_;
   bool down_ = false;
+  long planted_steps_ = 0;
+  WalkRealismSpec realism_;   // all zero: the sole lands where the legs put it
+  double step_scale_ = 1.0;   // per-episode step-length scale (walk realism)
+  std::mt19937_64 foot_rng_;  // per-step placement errors
+  std::mt19937_64 slip_rng_;  // per-step turn slip noise
 };
 
 /// A pose projected flat on the ground: same x, y; z = 0; only the yaw of its x axis kept.

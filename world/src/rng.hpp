@@ -9,7 +9,13 @@
 namespace turf::world::detail {
 
 /// What a random stream is used for (part of its seed).
-enum class RngPurpose : std::uint64_t { JointNoise = 1, ImuNoise = 2 };
+enum class RngPurpose : std::uint64_t {
+  JointNoise = 1,
+  ImuNoise = 2,
+  FootPlacement = 3,  ///< walk realism: per-step foot placement errors
+  TurnSlip = 4,       ///< walk realism: per-step turn slip noise
+  StepScale = 5,      ///< walk realism: the per-episode step-length scale
+};
 
 /// SplitMix64 finaliser: a bijective 64-bit mix.
 inline std::uint64_t splitMix64(std::uint64_t x) {

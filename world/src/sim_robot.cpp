@@ -22,13 +22,17 @@ double gaussian(std::mt19937_64& rng, double sigma) {
 }  // namespace
 
 SimRobot::SimRobot(std::string name, const hal::RobotModel& model, Body& body,
-                   const PhysicsSpec& physics, std::uint64_t world_seed, int robot_index)
+                   const PhysicsSpec& physics, std::uint64_t world_seed, int robot_index,
+                   const LatencySpec& latency)
     : name_(std::move(name)),
       model_(model),
       body_(body),
       physics_(physics),
       joint_rng_(makeStream(world_seed, robot_index, RngPurpose::JointNoise)),
-      imu_rng_(makeStream(world_seed, robot_index, RngPurpose::ImuNoise)) {
+      imu_rng_(makeStream(world_seed, robot_index, RngPurpose::ImuNoise)),
+      latency_(latency),
+      servo_delay_ticks_(
+          static_cast<int>(std::lround(latency.servo_delay_s / physics.control_dt_s))) {
   imu_.valid = true;
 }
 
@@ -38,6 +42,8 @@ hal::Status SimRobot::activate() {
     imu_.yaw_rad = 0.0;
     next_sequence_ = 0;
     pending_frame_.reset();
+    frames_in_flight_.clear();
+    commands_in_flight_.clear();
     active_ = true;
   }
   return hal::Status::success();
@@ -47,6 +53,8 @@ void SimRobot::deactivate() {
   body_.disableAll();
   active_ = false;
   pending_frame_.reset();
+  frames_in_flight_.clear();
+  commands_in_flight_.clear();
 }
 
 std::string SimRobot::name() const {
@@ -55,12 +63,29 @@ std::string SimRobot::name() const {
 
 hal::Status SimRobot::write(const hal::Commands& commands) {
   if (!active_) return hal::Status::failure(name() + ": write() before activate()");
+  if (servo_delay_ticks_ > 0) {
+    commands_in_flight_.emplace_back(ticks_ + static_cast<std::uint64_t>(servo_delay_ticks_),
+                                     commands);
+  } else {
+    apply(commands);
+  }
+  return hal::Status::success();
+}
+
+void SimRobot::beforeStep() {
+  // a command written after tick t with a delay of d ticks drives the step to tick t + d + 1
+  while (!commands_in_flight_.empty() && commands_in_flight_.front().first <= ticks_) {
+    apply(commands_in_flight_.front().second);
+    commands_in_flight_.pop_front();
+  }
+}
+
+void SimRobot::apply(const hal::Commands& commands) {
   for (int j = 0; j < hal::kJointCount; ++j) {
     const hal::JointCommand& c = commands.joints[j];
     const double target = std::isfinite(c.position_rad) ? c.position_rad : body_.positions()[j];
     body_.setTarget(j, model_.clampToLimits(static_cast<hal::JointId>(j), target), c.enabled);
   }
-  return hal::Status::success();
 }
 
 hal::Sensors SimRobot::read() {
@@ -86,6 +111,11 @@ hal::Sensors SimRobot::read() {
 
 void SimRobot::afterStep(double time_s, double dt_s, const hal::Pose3& torso_before) {
   time_s_ = time_s;
+  ++ticks_;
+  while (!frames_in_flight_.empty() && frames_in_flight_.front().first <= ticks_) {
+    pending_frame_ = std::move(frames_in_flight_.front().second);
+    frames_in_flight_.pop_front();
+  }
   const hal::Pose3& torso = body_.torsoInWorld();
   const Eigen::Matrix3d r = torso.linear();
   // Gyro: relative rotation over the tick, torso frame.
@@ -112,7 +142,12 @@ void SimRobot::afterStep(double time_s, double dt_s, const hal::Pose3& torso_bef
 
 void SimRobot::deliverFrame(hal::CameraFrame frame) {
   frame.sequence = next_sequence_++;
-  pending_frame_ = std::move(frame);
+  if (latency_.camera_ticks > 0) {
+    frames_in_flight_.emplace_back(ticks_ + static_cast<std::uint64_t>(latency_.camera_ticks),
+                                   std::move(frame));
+  } else {
+    pending_frame_ = std::move(frame);
+  }
 }
 
 }  // namespace turf::world::detail

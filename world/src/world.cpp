@@ -58,10 +58,11 @@ std::array<hal::Link, hal::kLinkCount> linkDrawOrder() {
 
 /// Throws std::invalid_argument naming the field unless lo <= value <= hi (open ends when
 /// the flags say so).
-void checkRange(const char* field, double value, double lo, double hi, bool lo_open = false) {
+void checkRange(const char* field, double value, double lo, double hi, bool lo_open = false,
+                const char* section = "dynamics") {
   const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
   if (!ok) {
-    throw std::invalid_argument(std::string("turf::world: dynamics.") + field + " = " +
+    throw std::invalid_argument(std::string("turf::world: ") + section + "." + field + " = " +
                                 std::to_string(value) + " is out of range " +
                                 (lo_open ? "(" : "[") + std::to_string(lo) + ", " +
                                 std::to_string(hi) + "]");
@@ -80,6 +81,22 @@ void validate(const DynamicsSpec& d) {
   checkRange("coulomb_friction_nm", d.coulomb_friction_nm, 0.0, 1.0);
   checkRange("mass_scale", d.mass_scale, 0.0, 10.0, true);
   checkRange("out_of_world_m", d.out_of_world_m, 0.0, 1e4, true);
+}
+
+void validate(const WalkRealismSpec& w) {
+  constexpr const char* kSection = "walk_realism";
+  checkRange("foot_length_std_m", w.foot_length_std_m, 0.0, 0.05, false, kSection);
+  checkRange("foot_width_std_m", w.foot_width_std_m, 0.0, 0.05, false, kSection);
+  checkRange("foot_turn_std_rad", w.foot_turn_std_rad, 0.0, 20.0 * std::numbers::pi / 180.0, false,
+             kSection);
+  checkRange("step_scale_std", w.step_scale_std, 0.0, 0.5, false, kSection);
+  checkRange("turn_slip", w.turn_slip, 0.0, 1.0, false, kSection);
+  checkRange("turn_slip_std", w.turn_slip_std, 0.0, 0.5, false, kSection);
+}
+
+void validate(const LatencySpec& l) {
+  checkRange("camera_ticks", l.camera_ticks, 0.0, 100.0, false, "latency");
+  checkRange("servo_delay_s", l.servo_delay_s, 0.0, 1.0, false, "latency");
 }
 
 /// Bullet substeps per control tick: the spec's substeps, or the dynamics rate when a robot
@@ -141,6 +158,8 @@ struct World::Impl {
     if (!(spec.physics.control_dt_s > 0.0))
       throw std::invalid_argument("turf::world: control_dt_s must be > 0");
     validate(spec.dynamics);
+    validate(spec.walk_realism);
+    validate(spec.latency);
     substeps = substepsPerTick(spec);
     solids = detail::staticSolids(spec);
     const hal::Kinematics kin(spec.model.body);
@@ -157,12 +176,13 @@ struct World::Impl {
         bodies.push_back(std::move(body));
       } else {
         auto body = std::make_unique<Humanoid>(spec.model, r.start, r.stand);
+        if (spec.walk_realism.enabled()) body->setWalkRealism(spec.walk_realism, seed, i);
         kinematic.push_back(body.get());
         dynamic.push_back(nullptr);
         bodies.push_back(std::move(body));
       }
       robots.push_back(std::make_unique<detail::SimRobot>(r.name, spec.model, *bodies.back(),
-                                                          spec.physics, seed, i));
+                                                          spec.physics, seed, i, spec.latency));
       links.push_back(bodies.back()->linksInWorld());
     }
     physics = std::make_unique<detail::Physics>(spec, solids, extents, links, dynamic);
@@ -269,6 +289,7 @@ struct World::Impl {
     torso_before.reserve(bodies.size());
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       torso_before.push_back(bodies[i]->torsoInWorld());
+      robots[i]->beforeStep();
       if (kinematic[i]) kinematic[i]->step(dt, spec.physics.servo_max_speed_scale);
     }
     if (spec.physics.solid_bodies) blockPenetrations(torso_before);

@@ -2,6 +2,7 @@
 #include "turf/world/world_params.hpp"
 
 #include <algorithm>
+#include <numbers>
 
 namespace turf::world {
 
@@ -103,6 +104,69 @@ const core::ParamSchema<PhysicsSpec>& physicsParamSchema() {
     return p;
   }();
   return s;
+}
+
+const core::ParamSchema<WalkRealismSpec>& walkRealismParamSchema() {
+  static const core::ParamSchema<WalkRealismSpec> s = [] {
+    using W = WalkRealismSpec;
+    core::ParamSchema<W> p;
+    p.real("foot_length_std_m", &W::foot_length_std_m, "m", 0.0, 0.05,
+           "per-step error of the step length (std dev)")
+        .real("foot_width_std_m", &W::foot_width_std_m, "m", 0.0, 0.05,
+              "per-step error of the step width (std dev)")
+        .degrees("foot_turn_std_deg", &W::foot_turn_std_rad, 0.0, 20.0,
+                 "per-step error of the step's turn (std dev)")
+        .real("step_scale_std", &W::step_scale_std, "", 0.0, 0.5,
+              "per-episode scale of every step length: N(1, this), drawn once per robot")
+        .real("turn_slip", &W::turn_slip, "", 0.0, 1.0,
+              "fraction of the turn lost on a turn in place (less on steps that also walk)")
+        .real("turn_slip_std", &W::turn_slip_std, "", 0.0, 0.5,
+              "per-step noise of that fraction (std dev)");
+    return p;
+  }();
+  return s;
+}
+
+const core::ParamSchema<LatencySpec>& latencyParamSchema() {
+  static const core::ParamSchema<LatencySpec> s = [] {
+    using L = LatencySpec;
+    core::ParamSchema<L> p;
+    p.integer("camera_ticks", &L::camera_ticks, "ticks", 0, 100,
+              "a camera frame reaches the agent this many control ticks after its exposure")
+        .real("servo_delay_s", &L::servo_delay_s, "s", 0.0, 1.0,
+              "written joint targets reach the servos this much later (whole control ticks)");
+    return p;
+  }();
+  return s;
+}
+
+std::optional<WalkRealismSpec> walkRealismPreset(const std::string& name) {
+  if (name == "ideal") return WalkRealismSpec{};
+  if (name != "realistic") return std::nullopt;
+  // Sources (docs/walk_realism.md): turn_slip from UPenn's Webots yaw odometry factor 1.38
+  // (reference/upennalizers-code.md: a turn achieves about 1 / 1.38 = 0.72 of the odometry's);
+  // the step scale bias stands for the seed paper's Fig. 13 "odometry ... does not match ... in
+  // scale" (no number given); the per-step errors are chosen magnitudes (6 % of a full 0.08 m
+  // step, 3 mm, 1.5 deg), not fitted to measurements.
+  WalkRealismSpec w;
+  w.foot_length_std_m = 0.005;
+  w.foot_width_std_m = 0.003;
+  w.foot_turn_std_rad = 1.5 * std::numbers::pi / 180.0;
+  w.step_scale_std = 0.05;
+  w.turn_slip = 0.25;
+  w.turn_slip_std = 0.05;
+  return w;
+}
+
+std::optional<LatencySpec> latencyPreset(const std::string& name) {
+  if (name == "none") return LatencySpec{};
+  if (name != "realistic") return std::nullopt;
+  // a 30 fps frame's exposure and transfer (one frame period, 33 ms = 3 ticks at 100 Hz); one
+  // ROBOTIS 8 ms bus cycle from command to wire (reference/hal-dynamixel.md), rounded to 1 tick
+  LatencySpec l;
+  l.camera_ticks = 3;
+  l.servo_delay_s = 0.008;
+  return l;
 }
 
 }  // namespace turf::world

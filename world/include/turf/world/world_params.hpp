@@ -3,6 +3,9 @@
 // read by the scenario loader itself.
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include "turf/core/params.hpp"
 #include "turf/world/world_spec.hpp"
 
@@ -18,5 +21,17 @@ const core::ParamSchema<BallSpec>& ballSpecParamSchema();
 const core::ParamSchema<DynamicsSpec>& dynamicsParamSchema();
 /// `physics:` (control_dt_s, substeps, noise, servo speed scale).
 const core::ParamSchema<PhysicsSpec>& physicsParamSchema();
+
+/// `walk_realism:` (foot placement errors, step scale bias, turn slip of kinematic robots).
+const core::ParamSchema<WalkRealismSpec>& walkRealismParamSchema();
+/// `latency:` (camera frame delivery delay in ticks, servo command delay in s).
+const core::ParamSchema<LatencySpec>& latencyParamSchema();
+
+/// Named walk realism: "ideal" (all zero) or "realistic" (docs/walk_realism.md gives the
+/// sources); empty for any other name.
+std::optional<WalkRealismSpec> walkRealismPreset(const std::string& name);
+/// Named latency: "none" (all zero) or "realistic" (3 camera ticks, 8 ms servo delay; sources in
+/// docs/walk_realism.md); empty for any other name.
+std::optional<LatencySpec> latencyPreset(const std::string& name);
 
 }  // namespace turf::world

@@ -109,6 +109,39 @@ struct DynamicsSpec {
                                        ///< is a physics error, m, (0, 1e4]
 };
 
+/// Walk realism of kinematic robots (issue 12 item 3; docs/walk_realism.md). Each step's newly
+/// planted sole lands off the place the legs put it: its pose relative to the previous stance
+/// sole (dx forward, dy left, dyaw) becomes (scale * dx + e_x, dy + e_y, dyaw * (1 - w * slip) +
+/// e_yaw), with e_* zero-mean Gaussian per step, `scale` ~ N(1, step_scale_std) drawn once per
+/// robot and episode, slip = turn_slip + N(0, turn_slip_std) clamped to [0, 1] per step, and
+/// w in [0, 1] the step's turn share (1 for a turn in place, 0 for a straight step). All zero
+/// (the default): no draw is made and the body moves exactly as its legs say. Ignored by
+/// dynamic robots (physics decides where their feet go). World's constructor refuses a value
+/// outside its range with std::invalid_argument naming "walk_realism.<field>".
+struct WalkRealismSpec {
+  double foot_length_std_m = 0.0;  ///< per-step error of the step length, m, [0, 0.05]
+  double foot_width_std_m = 0.0;   ///< per-step error of the step width, m, [0, 0.05]
+  double foot_turn_std_rad = 0.0;  ///< per-step error of the step's turn, rad, [0, 20 deg]
+  double step_scale_std = 0.0;     ///< per-episode step-length scale bias (std dev), [0, 0.5]
+  double turn_slip = 0.0;          ///< fraction of the turn lost on a pure turning step, [0, 1]
+  double turn_slip_std = 0.0;      ///< per-step noise of that fraction (std dev), [0, 0.5]
+  /// True when any term is on.
+  bool enabled() const {
+    return foot_length_std_m > 0.0 || foot_width_std_m > 0.0 || foot_turn_std_rad > 0.0 ||
+           step_scale_std > 0.0 || turn_slip > 0.0 || turn_slip_std > 0.0;
+  }
+};
+
+/// Delays between the simulated robot and its agent (issue 12 item 3), for kinematic and dynamic
+/// robots alike. A camera frame keeps the stamp of its exposure (the tick it was rendered in)
+/// and is handed to read() `camera_ticks` control ticks later; a write()'s joint targets reach
+/// the servos `servo_delay_s` later (rounded to whole control ticks). Zero: no delay. World's
+/// constructor refuses a value outside its range naming "latency.<field>".
+struct LatencySpec {
+  int camera_ticks = 0;        ///< frame delivery delay, control ticks, [0, 100]
+  double servo_delay_s = 0.0;  ///< command-to-servo delay, s, [0, 1]
+};
+
 /// Everything a World is built from.
 struct WorldSpec {
   FieldSpec field;                               ///< the carpet and its lines
@@ -117,6 +150,8 @@ struct WorldSpec {
   std::vector<RobotSpec> robots;                 ///< humanoids, at least one
   PhysicsSpec physics;                           ///< step sizes and noise
   DynamicsSpec dynamics;                         ///< physical parameters of dynamic robots
+  WalkRealismSpec walk_realism;                  ///< foot placement errors and turn slip
+  LatencySpec latency;                           ///< camera and servo delays
   hal::RobotModel model = hal::darwinOpModel();  ///< the robot model of every humanoid
 };
 
