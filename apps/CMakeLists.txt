@@ -2,6 +2,7 @@
 # on hardware, the perception evaluator, experiment orchestration, data paths. And the `turf`
 # program (apps/cli/), a thin command line over it.
 add_library(turf_apps
+  src/consistency.cpp
   src/data_paths.cpp
   src/experiment.cpp
   src/experiment_plan.cpp
@@ -22,6 +23,7 @@ add_executable(turf
   cli/main.cpp
   cli/cli_util.cpp
   cli/cmd_compare.cpp
+  cli/cmd_consistency.cpp
   cli/cmd_experiment.cpp
   cli/cmd_hw.cpp
   cli/cmd_lut.cpp

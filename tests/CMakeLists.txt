@@ -36,6 +36,7 @@ set(TURF_TEST_SOURCES
   planning/potential_field_test.cpp
   planning/stuck_detector_test.cpp
   scenarios/episode_test.cpp
+  scenarios/consistency_test.cpp
   scenarios/dribble_episode_test.cpp
   scenarios/experiment_run_test.cpp
   scenarios/experiment_test.cpp
@@ -90,6 +91,11 @@ set_tests_properties(lut.recipe PROPERTIES TIMEOUT 300)
 # `turf experiment`: workers, Ctrl-C and resume, refusals, OMPL's log through ompl-demos' parser.
 add_test(NAME cli.experiment COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/experiment_test.sh
   $<TARGET_FILE:turf> ${PROJECT_SOURCE_DIR})
+
+# `turf consistency`: one start, two seeds, every condition; the report's rows and verdict.
+add_test(NAME cli.consistency COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/consistency_test.sh
+  $<TARGET_FILE:turf> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.consistency PROPERTIES TIMEOUT 300)
 
 # `turf experiment --slurm --submit` on a one-node Slurm cluster started by the script (root, Debian
 # slurm-wlm + munge: `scripts/setup.sh ci-tools`); registered only where those are installed.

@@ -64,7 +64,11 @@ apps::ExperimentPlan planFromFlags(const ExperimentArgs& a) {
   for (const std::string& p : planners) {
     for (const apps::ExperimentArm& arm : plan.arms)
       if (arm.name == p) throw core::ConfigError("--planners: '" + p + "' is listed twice");
-    plan.arms.push_back({p, p, o.planner_params, std::nullopt});  // the scenario's behaviour
+    apps::ExperimentArm arm;  // the scenario's behaviour
+    arm.name = p;
+    arm.planner = p;
+    arm.planner_params = o.planner_params;
+    plan.arms.push_back(std::move(arm));
   }
   plan.seeds = scenarios::parseSeedList(a.seeds.empty() ? "1-5" : a.seeds, "--seeds");
   return plan;

@@ -19,6 +19,8 @@ void addPerceptionEvalCommands(CLI::App& app);
 void addHwCommands(CLI::App& app);
 /// `turf params`: every declared parameter with unit, range, default and doc (cmd_params.cpp).
 void addParamsCommand(CLI::App& app);
+/// `turf consistency SCENARIO`: ideal vs realism switches vs serial bus (cmd_consistency.cpp).
+void addConsistencyCommand(CLI::App& app);
 /// `turf compare A B`: path metrics of two pose logs (cmd_compare.cpp).
 void addCompareCommand(CLI::App& app);
 

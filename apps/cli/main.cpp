@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   turf::cli::addHwCommands(app);
   turf::cli::addParamsCommand(app);
   turf::cli::addCompareCommand(app);
+  turf::cli::addConsistencyCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -456,6 +456,8 @@ std::string resolvedPlanText(const ExperimentPlan& plan) {
   for (const ExperimentArm& a : plan.arms) {
     os << "arm " << a.name << " planner " << a.planner;
     if (a.behaviour) os << " behaviour " << scenarios::toString(*a.behaviour);
+    if (!a.condition.empty()) os << " condition " << a.condition;
+    if (a.via_bus) os << " via_bus";
     os << "\n";
     for (const core::ParamText& p : a.planner_params)
       os << "  param " << p.key << " = " << p.value << "\n";

@@ -180,93 +180,6 @@ void writePng(const cv::Mat& img, const fs::path& file) {
       file, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
-void writePathsPlot(const ExperimentPlan& plan, std::size_t s, const std::string& start,
-                    const std::vector<EpisodeRow>& rows, const fs::path& dir) {
-  const scenarios::Scenario& sc = plan.scenarios[s].scenario;
-  const std::string& label = plan.scenarios[s].label;
-  std::vector<std::vector<std::pair<const EpisodeRow*, std::vector<cv::Point2d>>>> per_arm(
-      plan.arms.size());
-  double min_x = -0.5, max_x = sc.goal_m.x() + 0.5, min_y = -1.0, max_y = 1.0;
-  const auto include = [&](double x, double y, double pad) {
-    min_x = std::min(min_x, x - pad);
-    max_x = std::max(max_x, x + pad);
-    min_y = std::min(min_y, y - pad);
-    max_y = std::max(max_y, y + pad);
-  };
-  for (const auto& p : sc.world.posts) include(p.position_m.x(), p.position_m.y(), 0.3);
-  for (const EpisodeRow& r : rows) {
-    if (r.scenario != label || r.start != start) continue;
-    std::size_t a = 0;
-    while (a < plan.arms.size() && plan.arms[a].name != r.arm) ++a;
-    if (a == plan.arms.size()) continue;
-    std::vector<cv::Point2d> path = readPath(episodePathFile(dir, r));
-    for (const auto& p : path) include(p.x, p.y, 0.2);
-    per_arm[a].emplace_back(&r, std::move(path));
-  }
-  // keep the plot a sane size whatever a path did
-  min_x = std::max(min_x, -10.0);
-  min_y = std::max(min_y, -10.0);
-  max_x = std::min(max_x, 10.0);
-  max_y = std::min(max_y, 10.0);
-  const double ppm = 160.0;
-  const int margin = 50, legend = 22 * static_cast<int>(plan.arms.size()) + 30;
-  const auto px = [&](double x, double y) {
-    return cv::Point(margin + static_cast<int>(std::lround((x - min_x) * ppm)),
-                     margin + static_cast<int>(std::lround((max_y - y) * ppm)));
-  };
-  cv::Mat img(px(min_x, min_y).y + margin + legend, px(max_x, min_y).x + margin, CV_8UC3,
-              cv::Scalar(255, 255, 255));
-  const cv::Scalar grid(225, 225, 225), text(60, 60, 60);
-  for (double x = std::ceil(min_x * 2) / 2; x <= max_x + 1e-9; x += 0.5) {
-    cv::line(img, px(x, min_y), px(x, max_y), grid, 1);
-    cv::putText(img, num(x, "%.1f"), px(x, min_y) + cv::Point(-12, 18), cv::FONT_HERSHEY_SIMPLEX,
-                0.4, text, 1, cv::LINE_AA);
-  }
-  for (double y = std::ceil(min_y * 2) / 2; y <= max_y + 1e-9; y += 0.5) {
-    cv::line(img, px(min_x, y), px(max_x, y), grid, 1);
-    cv::putText(img, num(y, "%.1f"), px(min_x, y) + cv::Point(-38, 4), cv::FONT_HERSHEY_SIMPLEX,
-                0.4, text, 1, cv::LINE_AA);
-  }
-  cv::rectangle(img, px(min_x, max_y), px(max_x, min_y), text, 1);
-  for (const auto& p : sc.world.posts) {
-    const cv::Scalar colour = p.is_goalpost ? cv::Scalar(60, 170, 40) : cv::Scalar(40, 40, 40);
-    cv::circle(img, px(p.position_m.x(), p.position_m.y()),
-               static_cast<int>(std::lround(p.radius_m * ppm)), colour, cv::FILLED, cv::LINE_AA);
-  }
-  const cv::Point goal = px(sc.goal_m.x(), sc.goal_m.y());
-  cv::drawMarker(img, goal, cv::Scalar(0, 0, 220), cv::MARKER_CROSS, 18, 2);
-  cv::circle(img, goal, static_cast<int>(sc.limits.goal_tolerance_m * ppm), cv::Scalar(0, 0, 220),
-             1, cv::LINE_AA);
-  for (std::size_t a = 0; a < per_arm.size(); ++a) {
-    for (const auto& [row, path] : per_arm[a]) {
-      std::vector<cv::Point> pts;
-      for (const auto& p : path) pts.push_back(px(p.x, p.y));
-      if (pts.size() >= 2) cv::polylines(img, pts, false, armColour(a), 1, cv::LINE_AA);
-      if (!pts.empty() && row->outcome != "reached")
-        cv::drawMarker(img, pts.back(), armColour(a), cv::MARKER_TILTED_CROSS, 10, 2);
-    }
-  }
-  int y = img.rows - legend + 10;
-  for (std::size_t a = 0; a < per_arm.size(); ++a) {
-    int reached = 0;
-    for (const auto& [row, path] : per_arm[a]) reached += row->outcome == "reached";
-    char line[256];
-    std::snprintf(line, sizeof line, "%s (%s): reached %d/%zu", plan.arms[a].name.c_str(),
-                  plan.arms[a].planner.c_str(), reached, per_arm[a].size());
-    cv::line(img, {margin, y - 4}, {margin + 30, y - 4}, armColour(a), 3);
-    cv::putText(img, line, {margin + 40, y}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1,
-                cv::LINE_AA);
-    y += 22;
-  }
-  cv::putText(img, "x: episode ended without reaching the goal", {margin, y},
-              cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
-  const std::string title =
-      plan.name + "  scenario=" + label + "  start=" + start + "  true paths of every arm and seed";
-  cv::putText(img, title, {margin, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
-              cv::LINE_AA);
-  writePng(img, dir / ("paths_" + label + "_" + start + ".png"));
-}
-
 /// Quantile q of sorted values (linear interpolation between order statistics).
 double quantile(const std::vector<double>& sorted, double q) {
   if (sorted.empty()) return std::nan("");
@@ -380,6 +293,93 @@ std::string nowText() {
 }
 
 }  // namespace
+
+void writePathsPlot(const ExperimentPlan& plan, std::size_t s, const std::string& start,
+                    const std::vector<EpisodeRow>& rows, const fs::path& dir) {
+  const scenarios::Scenario& sc = plan.scenarios[s].scenario;
+  const std::string& label = plan.scenarios[s].label;
+  std::vector<std::vector<std::pair<const EpisodeRow*, std::vector<cv::Point2d>>>> per_arm(
+      plan.arms.size());
+  double min_x = -0.5, max_x = sc.goal_m.x() + 0.5, min_y = -1.0, max_y = 1.0;
+  const auto include = [&](double x, double y, double pad) {
+    min_x = std::min(min_x, x - pad);
+    max_x = std::max(max_x, x + pad);
+    min_y = std::min(min_y, y - pad);
+    max_y = std::max(max_y, y + pad);
+  };
+  for (const auto& p : sc.world.posts) include(p.position_m.x(), p.position_m.y(), 0.3);
+  for (const EpisodeRow& r : rows) {
+    if (r.scenario != label || r.start != start) continue;
+    std::size_t a = 0;
+    while (a < plan.arms.size() && plan.arms[a].name != r.arm) ++a;
+    if (a == plan.arms.size()) continue;
+    std::vector<cv::Point2d> path = readPath(episodePathFile(dir, r));
+    for (const auto& p : path) include(p.x, p.y, 0.2);
+    per_arm[a].emplace_back(&r, std::move(path));
+  }
+  // keep the plot a sane size whatever a path did
+  min_x = std::max(min_x, -10.0);
+  min_y = std::max(min_y, -10.0);
+  max_x = std::min(max_x, 10.0);
+  max_y = std::min(max_y, 10.0);
+  const double ppm = 160.0;
+  const int margin = 50, legend = 22 * static_cast<int>(plan.arms.size()) + 30;
+  const auto px = [&](double x, double y) {
+    return cv::Point(margin + static_cast<int>(std::lround((x - min_x) * ppm)),
+                     margin + static_cast<int>(std::lround((max_y - y) * ppm)));
+  };
+  cv::Mat img(px(min_x, min_y).y + margin + legend, px(max_x, min_y).x + margin, CV_8UC3,
+              cv::Scalar(255, 255, 255));
+  const cv::Scalar grid(225, 225, 225), text(60, 60, 60);
+  for (double x = std::ceil(min_x * 2) / 2; x <= max_x + 1e-9; x += 0.5) {
+    cv::line(img, px(x, min_y), px(x, max_y), grid, 1);
+    cv::putText(img, num(x, "%.1f"), px(x, min_y) + cv::Point(-12, 18), cv::FONT_HERSHEY_SIMPLEX,
+                0.4, text, 1, cv::LINE_AA);
+  }
+  for (double y = std::ceil(min_y * 2) / 2; y <= max_y + 1e-9; y += 0.5) {
+    cv::line(img, px(min_x, y), px(max_x, y), grid, 1);
+    cv::putText(img, num(y, "%.1f"), px(min_x, y) + cv::Point(-38, 4), cv::FONT_HERSHEY_SIMPLEX,
+                0.4, text, 1, cv::LINE_AA);
+  }
+  cv::rectangle(img, px(min_x, max_y), px(max_x, min_y), text, 1);
+  for (const auto& p : sc.world.posts) {
+    const cv::Scalar colour = p.is_goalpost ? cv::Scalar(60, 170, 40) : cv::Scalar(40, 40, 40);
+    cv::circle(img, px(p.position_m.x(), p.position_m.y()),
+               static_cast<int>(std::lround(p.radius_m * ppm)), colour, cv::FILLED, cv::LINE_AA);
+  }
+  const cv::Point goal = px(sc.goal_m.x(), sc.goal_m.y());
+  cv::drawMarker(img, goal, cv::Scalar(0, 0, 220), cv::MARKER_CROSS, 18, 2);
+  cv::circle(img, goal, static_cast<int>(sc.limits.goal_tolerance_m * ppm), cv::Scalar(0, 0, 220),
+             1, cv::LINE_AA);
+  for (std::size_t a = 0; a < per_arm.size(); ++a) {
+    for (const auto& [row, path] : per_arm[a]) {
+      std::vector<cv::Point> pts;
+      for (const auto& p : path) pts.push_back(px(p.x, p.y));
+      if (pts.size() >= 2) cv::polylines(img, pts, false, armColour(a), 1, cv::LINE_AA);
+      if (!pts.empty() && row->outcome != "reached")
+        cv::drawMarker(img, pts.back(), armColour(a), cv::MARKER_TILTED_CROSS, 10, 2);
+    }
+  }
+  int y = img.rows - legend + 10;
+  for (std::size_t a = 0; a < per_arm.size(); ++a) {
+    int reached = 0;
+    for (const auto& [row, path] : per_arm[a]) reached += row->outcome == "reached";
+    char line[256];
+    std::snprintf(line, sizeof line, "%s (%s): reached %d/%zu", plan.arms[a].name.c_str(),
+                  plan.arms[a].planner.c_str(), reached, per_arm[a].size());
+    cv::line(img, {margin, y - 4}, {margin + 30, y - 4}, armColour(a), 3);
+    cv::putText(img, line, {margin + 40, y}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1,
+                cv::LINE_AA);
+    y += 22;
+  }
+  cv::putText(img, "x: episode ended without reaching the goal", {margin, y},
+              cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
+  const std::string title =
+      plan.name + "  scenario=" + label + "  start=" + start + "  true paths of every arm and seed";
+  cv::putText(img, title, {margin, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
+  writePng(img, dir / ("paths_" + label + "_" + start + ".png"));
+}
 
 MedianInterval bootstrapMedian(const std::vector<double>& values, std::uint64_t seed, int resamples,
                                double level) {

@@ -23,6 +23,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "turf/apps/serial_bus_bridge.hpp"
 #include "turf/core/atomic_file.hpp"
 #include "turf/scenarios/wiring.hpp"
 
@@ -98,7 +99,15 @@ struct Worker {
     o.overrides.default_lut_path = plan.default_lut_path;
     o.duration_s = plan.duration_s;
     o.stop = options.stop;
-    const scenarios::EpisodeResult r = scenarios::runEpisode(ps.scenario, o);
+    const ExperimentArm& arm = plan.arms[e.arm];
+    if (arm.via_bus) o.backend = serialBusBackendFactory(SerialBusOptions{});
+    scenarios::Scenario adjusted;
+    if (arm.adjust) {
+      adjusted = ps.scenario;
+      arm.adjust(adjusted);
+    }
+    const scenarios::EpisodeResult r =
+        scenarios::runEpisode(arm.adjust ? adjusted : ps.scenario, o);
     if (r.stopped) {
       code = kWorkerStopped;
     } else {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,14 @@ struct ExperimentArm {
   /// The task it runs instead of the scenario's (`behaviour: navigate|dribble`); empty: the
   /// scenario's own.
   std::optional<scenarios::Behaviour> behaviour;
+  /// A named change of the scenario the arm runs (`turf consistency`'s conditions); empty: none.
+  /// Part of the fingerprint by name; `adjust` must be what the name says.
+  std::string condition;
+  /// Applied to a copy of the scenario before each of the arm's episodes (with `condition`).
+  std::function<void(scenarios::Scenario&)> adjust;
+  /// The arm's robots are driven through the emulated Dynamixel bus on a pty (`turf run
+  /// --via-bus`, protocol 1.0) instead of in-process.
+  bool via_bus = false;
 };
 
 /// One scenario of a plan, with the text it was parsed from (part of the fingerprint).

@@ -116,6 +116,11 @@ std::string omplBenchmarkLog(const ExperimentPlan& plan, const std::vector<Episo
                              const std::string& experiment, const std::string& host,
                              const std::string& date);
 
+/// Writes dir/paths_LABEL_START.png: the true paths (read from episodePathFile(dir, row)) of
+/// every row of scenario `s` and `start`, one colour per arm of `plan`, over the scenario's
+/// posts and goal; an x marks an episode that did not reach the goal.
+void writePathsPlot(const ExperimentPlan& plan, std::size_t s, const std::string& start,
+                    const std::vector<EpisodeRow>& rows, const std::filesystem::path& dir);
 /// Scenarios (in plan order) that get a paths plot and a per-start OMPL log.
 inline constexpr std::size_t kMaxPlottedScenarios = 12;
 
