@@ -78,12 +78,27 @@ std::function<void(Scenario&)> conditionAdjust(bool all_on, const std::string& o
   };
 }
 
+/// The realism settings a condition leaves in `scenario`, as "key=value ..." (part of the plan's
+/// fingerprint, so changed presets do not resume into old results).
+std::string realismText(const Scenario& scenario) {
+  std::string out;
+  const auto& w = world::walkRealismParamSchema();
+  for (const std::string& k : w.keys())
+    out += " " + k + "=" + w.get(scenario.world.walk_realism, k);
+  const auto& l = world::latencyParamSchema();
+  for (const std::string& k : l.keys()) out += " " + k + "=" + l.get(scenario.world.latency, k);
+  return out;
+}
+
 ExperimentArm conditionArm(const std::string& name, const std::string& planner,
-                           std::function<void(Scenario&)> adjust, bool via_bus) {
+                           std::function<void(Scenario&)> adjust, bool via_bus,
+                           const Scenario& scenario) {
+  Scenario adjusted = scenario;
+  adjust(adjusted);
   ExperimentArm a;
   a.name = name;
   a.planner = planner;
-  a.condition = name;
+  a.condition = name + realismText(adjusted);
   a.adjust = std::move(adjust);
   a.via_bus = via_bus;
   return a;
@@ -196,14 +211,14 @@ ExperimentPlan consistencyPlan(const Scenario& scenario, const std::string& text
   plan.name = "consistency_" + scenario.name;
   plan.scenarios.push_back(std::move(ps));
   plan.arms.push_back(
-      conditionArm(kIdealCondition, spec.planner, conditionAdjust(false, ""), false));
+      conditionArm(kIdealCondition, spec.planner, conditionAdjust(false, ""), false, scenario));
   for (const RealismSwitch& sw : realismSwitches())
     plan.arms.push_back(
-        conditionArm(sw.name, spec.planner, conditionAdjust(false, sw.name), false));
+        conditionArm(sw.name, spec.planner, conditionAdjust(false, sw.name), false, scenario));
   plan.arms.push_back(
-      conditionArm(kAllOnCondition, spec.planner, conditionAdjust(true, ""), false));
+      conditionArm(kAllOnCondition, spec.planner, conditionAdjust(true, ""), false, scenario));
   plan.arms.push_back(
-      conditionArm(kViaBusCondition, spec.planner, conditionAdjust(false, ""), true));
+      conditionArm(kViaBusCondition, spec.planner, conditionAdjust(false, ""), true, scenario));
   plan.starts = spec.starts;
   plan.seeds = spec.seeds;
   plan.duration_s = spec.duration_s;

@@ -26,8 +26,8 @@ struct ExperimentArm {
   /// The task it runs instead of the scenario's (`behaviour: navigate|dribble`); empty: the
   /// scenario's own.
   std::optional<scenarios::Behaviour> behaviour;
-  /// A named change of the scenario the arm runs (`turf consistency`'s conditions); empty: none.
-  /// Part of the fingerprint by name; `adjust` must be what the name says.
+  /// A change of the scenario the arm runs (`turf consistency`'s conditions: the name and the
+  /// settings it leaves), part of the fingerprint; empty: none. `adjust` must do what it says.
   std::string condition;
   /// Applied to a copy of the scenario before each of the arm's episodes (with `condition`).
   std::function<void(scenarios::Scenario&)> adjust;
