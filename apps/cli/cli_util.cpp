@@ -1,7 +1,18 @@
 // Shared flag handling of the `turf` subcommands (see cli_util.hpp).
 #include "cli_util.hpp"
 
+#include <fstream>
+#include <sstream>
+
 namespace turf::cli {
+
+std::string scenarioArgText(const std::string& path) {
+  if (path.empty()) return scenarios::defaultScenarioText();
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 scenarios::Scenario loadScenarioArg(const std::string& path) {
   return path.empty() ? scenarios::defaultScenario() : scenarios::loadScenario(path);

@@ -24,6 +24,10 @@ struct Interrupted {
 /// The scenario named on the command line, or the embedded default when `path` is empty.
 scenarios::Scenario loadScenarioArg(const std::string& path);
 
+/// The bytes of the scenario named on the command line (the embedded default's text when
+/// `path` is empty): what an experiment plan fingerprints.
+std::string scenarioArgText(const std::string& path);
+
 /// A finite number in [min, max] given to `flag`; throws core::ConfigError naming the flag.
 double numberFlag(const std::string& text, const std::string& flag, double min, double max,
                   const std::string& unit);

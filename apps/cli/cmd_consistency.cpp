@@ -29,13 +29,6 @@ struct ConsistencyArgs {
   int jobs = 0;
 };
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void run(const ConsistencyArgs& a) {
   const scenarios::Scenario scenario = loadScenarioArg(a.file);
   apps::ConsistencySpec spec;
@@ -44,8 +37,7 @@ void run(const ConsistencyArgs& a) {
   spec.starts = a.starts;
   if (!a.duration.empty()) spec.duration_s = durationFlag(a.duration);
   spec.default_lut_path = apps::defaultLutPath();
-  const apps::ExperimentPlan plan = apps::consistencyPlan(
-      scenario, a.file.empty() ? scenarios::defaultScenarioText() : readText(a.file), spec);
+  const apps::ExperimentPlan plan = apps::consistencyPlan(scenario, scenarioArgText(a.file), spec);
   const std::string out = a.out.empty() ? "out/" + plan.name : a.out;
   core::requireWritableDirectory(out, "--out");
 

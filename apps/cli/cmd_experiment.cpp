@@ -41,19 +41,12 @@ struct ExperimentArgs {
   std::vector<std::string> params;
 };
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 /// The plan of the flag shortcut: one arm per planner on one scenario.
 apps::ExperimentPlan planFromFlags(const ExperimentArgs& a) {
   apps::ExperimentPlan plan;
   apps::PlanScenario ps;
   ps.scenario = loadScenarioArg(a.file);
-  ps.text = a.file.empty() ? scenarios::defaultScenarioText() : readText(a.file);
+  ps.text = scenarioArgText(a.file);
   ps.label = ps.scenario.name;
   plan.name = ps.label;
   plan.scenarios.push_back(std::move(ps));

@@ -118,11 +118,8 @@ Path readPathFile(const fs::path& file) {
   return out;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+double median(const std::vector<double>& v) {
+  return bootstrapMedian(v, kBootstrapSeed).median;  // the experiment report's median
 }
 
 PathAgreement agreement(const std::vector<std::pair<Path, Path>>& pairs) {

@@ -40,12 +40,6 @@ hal::Pose3 flatBetween(const hal::Pose3& a, const hal::Pose3& b, double s) {
   return out;
 }
 
-/// Zero-mean Gaussian sample; exactly 0 (and no draw) when the deviation is not positive.
-double gaussian(std::mt19937_64& rng, double sigma) {
-  if (!(sigma > 0.0)) return 0.0;
-  return std::normal_distribution<double>(0.0, sigma)(rng);
-}
-
 /// A flat ground pose (x, y, yaw).
 hal::Pose3 groundPose(double x_m, double y_m, double yaw_rad) {
   hal::Pose3 p = hal::Pose3::Identity();

@@ -32,6 +32,13 @@ inline std::uint64_t streamSeed(std::uint64_t world_seed, int robot_index, RngPu
   return splitMix64(world_seed ^ key);
 }
 
+/// Zero-mean Gaussian sample; exactly 0, and no draw, when the deviation is not positive (so a
+/// noise term that is off leaves its stream untouched).
+inline double gaussian(std::mt19937_64& rng, double sigma) {
+  if (!(sigma > 0.0)) return 0.0;
+  return std::normal_distribution<double>(0.0, sigma)(rng);
+}
+
 /// A ready generator for one consumer.
 inline std::mt19937_64 makeStream(std::uint64_t world_seed, int robot_index, RngPurpose purpose) {
   return std::mt19937_64(streamSeed(world_seed, robot_index, purpose));

@@ -13,12 +13,6 @@ namespace {
 
 constexpr double kGravity_m_s2 = 9.81;
 
-/// Zero-mean Gaussian sample; exactly 0 when the deviation is not positive.
-double gaussian(std::mt19937_64& rng, double sigma) {
-  if (!(sigma > 0.0)) return 0.0;
-  return std::normal_distribution<double>(0.0, sigma)(rng);
-}
-
 }  // namespace
 
 SimRobot::SimRobot(std::string name, const hal::RobotModel& model, Body& body,
