@@ -38,6 +38,7 @@ set(TURF_TEST_SOURCES
   planning/potential_field_test.cpp
   planning/stuck_detector_test.cpp
   scenarios/episode_test.cpp
+  scenarios/consistency_test.cpp
   scenarios/dribble_episode_test.cpp
   scenarios/experiment_run_test.cpp
   scenarios/experiment_test.cpp
@@ -47,6 +48,7 @@ set(TURF_TEST_SOURCES
   scenarios/serial_bus_episode_test.cpp
   scenarios/shipped_colour_table_test.cpp
   scenarios/trajectory_compare_test.cpp
+  scenarios/walk_realism_scenario_test.cpp
   world/dynamic_agent_test.cpp
   world/dynamic_humanoid_test.cpp
   world/world_contact_test.cpp
@@ -55,6 +57,7 @@ set(TURF_TEST_SOURCES
   world/world_render_test.cpp
   world/camera_realism_test.cpp
   world/world_walk_odometry_test.cpp
+  world/world_walk_realism_test.cpp
 )
 # Guard: a test file that exists but is not listed would silently never run.
 file(GLOB_RECURSE TURF_TEST_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
@@ -95,6 +98,11 @@ set_tests_properties(lut.recipe_lighting PROPERTIES TIMEOUT 300)
 # `turf experiment`: workers, Ctrl-C and resume, refusals, OMPL's log through ompl-demos' parser.
 add_test(NAME cli.experiment COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/experiment_test.sh
   $<TARGET_FILE:turf> ${PROJECT_SOURCE_DIR})
+
+# `turf consistency`: one start, two seeds, every condition; the report's rows and verdict.
+add_test(NAME cli.consistency COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/consistency_test.sh
+  $<TARGET_FILE:turf> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.consistency PROPERTIES TIMEOUT 300)
 
 # `turf experiment --slurm --submit` on a one-node Slurm cluster started by the script (root, Debian
 # slurm-wlm + munge: `scripts/setup.sh ci-tools`); registered only where those are installed.

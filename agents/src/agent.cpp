@@ -420,7 +420,7 @@ hal::Status Agent::tick() {
 void Agent::publish(const hal::Sensors& sensors, const HeadTarget& head, double vision_s,
                     std::chrono::steady_clock::time_point t0) {
   const bool framed = sensors.camera.has_value();
-  TickTelemetry view{telemetry_, sensors};
+  TickTelemetry view{telemetry_, sensors, nullptr, nullptr, nullptr, nullptr, nullptr, {}, {}};
   view.frame = framed ? &*sensors.camera : nullptr;
   view.vision = framed && vision_ ? &vision_->last() : nullptr;
   view.grid = vision_ ? &vision_->grid() : nullptr;

@@ -41,19 +41,12 @@ struct ExperimentArgs {
   std::vector<std::string> params;
 };
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 /// The plan of the flag shortcut: one arm per planner on one scenario.
 apps::ExperimentPlan planFromFlags(const ExperimentArgs& a) {
   apps::ExperimentPlan plan;
   apps::PlanScenario ps;
   ps.scenario = loadScenarioArg(a.file);
-  ps.text = a.file.empty() ? scenarios::defaultScenarioText() : readText(a.file);
+  ps.text = scenarioArgText(a.file);
   ps.label = ps.scenario.name;
   plan.name = ps.label;
   plan.scenarios.push_back(std::move(ps));
@@ -64,7 +57,11 @@ apps::ExperimentPlan planFromFlags(const ExperimentArgs& a) {
   for (const std::string& p : planners) {
     for (const apps::ExperimentArm& arm : plan.arms)
       if (arm.name == p) throw core::ConfigError("--planners: '" + p + "' is listed twice");
-    plan.arms.push_back({p, p, o.planner_params, std::nullopt});  // the scenario's behaviour
+    apps::ExperimentArm arm;  // the scenario's behaviour
+    arm.name = p;
+    arm.planner = p;
+    arm.planner_params = o.planner_params;
+    plan.arms.push_back(std::move(arm));
   }
   plan.seeds = scenarios::parseSeedList(a.seeds.empty() ? "1-5" : a.seeds, "--seeds");
   return plan;

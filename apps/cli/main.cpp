@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   turf::cli::addParamsCommand(app);
   turf::cli::addCompareCommand(app);
   turf::cli::addReplayCommand(app);
+  turf::cli::addConsistencyCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,7 +9,14 @@
 namespace turf::world::detail {
 
 /// What a random stream is used for (part of its seed).
-enum class RngPurpose : std::uint64_t { JointNoise = 1, ImuNoise = 2, CameraRealism = 10 };
+enum class RngPurpose : std::uint64_t {
+  JointNoise = 1,
+  ImuNoise = 2,
+  FootPlacement = 3,  ///< walk realism: per-step foot placement errors
+  TurnSlip = 4,       ///< walk realism: per-step turn slip noise
+  StepScale = 5,      ///< walk realism: the per-episode step-length scale
+  CameraRealism = 10,  ///< camera realism: exposure, white balance, noise
+};
 
 /// SplitMix64 finaliser: a bijective 64-bit mix.
 inline std::uint64_t splitMix64(std::uint64_t x) {
@@ -24,6 +31,13 @@ inline std::uint64_t streamSeed(std::uint64_t world_seed, int robot_index, RngPu
   const std::uint64_t key = splitMix64(static_cast<std::uint64_t>(robot_index) * 0x100ULL +
                                        static_cast<std::uint64_t>(purpose));
   return splitMix64(world_seed ^ key);
+}
+
+/// Zero-mean Gaussian sample; exactly 0, and no draw, when the deviation is not positive (so a
+/// noise term that is off leaves its stream untouched).
+inline double gaussian(std::mt19937_64& rng, double sigma) {
+  if (!(sigma > 0.0)) return 0.0;
+  return std::normal_distribution<double>(0.0, sigma)(rng);
 }
 
 /// A ready generator for one consumer.
