@@ -12,7 +12,8 @@ trap 'rm -rf "$work"' EXIT
 fails=0
 ok() { echo "ok   $*"; }
 fail() { echo "FAIL $*"; fails=$((fails + 1)); }
-conditions=(ideal foot_error turn_slip camera_latency servo_delay all_on via_bus)
+conditions=(ideal foot_error turn_slip camera_latency servo_delay shading camera_noise exposure lens
+  motion_blur all_on via_bus)
 args=("$src/scenarios/slalom.yaml" --planner potential_field --seeds 1-2 --start left --duration 4 --jobs 2)
 
 "$turf" consistency "${args[@]}" --out "$work/a" >"$work/a.out" 2>"$work/a.err"
@@ -24,14 +25,15 @@ else
   fail "rc=$rc: $(tail -3 "$work/a.err")"
 fi
 rows=$(($(wc -l < "$work/a/episodes.csv") - 1))
-[[ $rows -eq 14 ]] && ok "14 episodes (7 conditions x 2 seeds)" || fail "episodes.csv has $rows rows"
+[[ $rows -eq $((2 * ${#conditions[@]})) ]] && ok "$rows episodes (${#conditions[@]} conditions x 2 seeds)" ||
+  fail "episodes.csv has $rows rows"
 for c in "${conditions[@]}"; do
   if grep -q "^| $c | 2 | " "$md"; then ok "row for $c"; else fail "no row for $c in consistency.md"; fi
 done
 grep -q '^## Start `left`' "$md" && ok "section for start left" || fail "no start section"
 grep -Eq '^(Holds|Does not hold): ' "$md" && ok "verdict sentence" || fail "no verdict sentence"
 n_json=$(grep -c '"condition":' "$work/a/consistency.json")
-[[ $n_json -eq 7 ]] && ok "7 JSON rows" || fail "consistency.json has $n_json rows"
+[[ $n_json -eq ${#conditions[@]} ]] && ok "$n_json JSON rows" || fail "consistency.json has $n_json rows"
 
 "$turf" consistency "${args[@]}" --out "$work/b" >/dev/null 2>&1
 cmp -s "$md" "$work/b/consistency.md" && ok "same report on a second run" ||
