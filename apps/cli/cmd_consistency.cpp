@@ -82,7 +82,8 @@ void addConsistencyCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "consistency",
       "Sim-to-real consistency: the same case ideal, with each realism switch alone (walk foot "
-      "error, turn slip, camera latency, servo delay), all on, and through the serial bus, for "
+      "error, turn slip, camera latency, servo delay; camera shading, noise, exposure, lens, "
+      "motion blur), all on, and through the serial bus, for "
       "every start and seed; reach rates with Wilson 95% intervals and path metrics against the "
       "ideal run of the same seed into DIR/consistency.md and consistency.json.\nExample: turf "
       "consistency scenarios/slalom.yaml --planner potential_field --seeds 1-20 --jobs 2");
