@@ -256,66 +256,37 @@ void readMatch(Reader r, MatchSpec& m, const world::FieldSpec& field) {
   (void)field;
 }
 
-/// `camera: ideal | realistic`, or a map: `preset:` (default ideal) and any switch of
-/// world::cameraRealismParamSchema() over it.
-world::CameraRealismSpec readCamera(Reader& r) {
-  const YAML::Node n = r.take("camera");
-  const std::string where = r.whereOf("camera");
-  const auto presetOrFail = [&](const std::string& name, const std::string& key) {
-    std::optional<world::CameraRealismSpec> c = parseCameraPreset(name);
-    if (!c)
-      throw ConfigError(where + ": unknown camera preset '" + name + "' in " + key +
-                        " (known: ideal, realistic)");
-    return *c;
-  };
-  if (n.IsScalar()) return presetOrFail(n.as<std::string>(), r.pathOf("camera"));
-  Reader c = r.child("camera");
-  world::CameraRealismSpec spec =
-      presetOrFail(c.optional<std::string>("preset", "ideal"), c.pathOf("preset"));
-  readParams(c, world::cameraRealismParamSchema(), spec, {"preset"});
-  return spec;
-}
-
-/// `walk_realism: ideal | realistic` or a map of walkRealismParamSchema keys, optionally
-/// starting from a `preset:` (ideal when none is given).
-void readWalkRealism(Reader& r, world::WalkRealismSpec& w) {
-  const std::string key = "walk_realism";
+/// A section that is a preset name or a map of `schema` keys over an optional `preset:` (the
+/// default spec when none is given): `camera:`, `walk_realism:`, `latency:`. `lookup` turns a
+/// preset name into a spec (empty when unknown); `what` and `known` word the refusal.
+template <class Spec, class Lookup>
+void readPresetSection(Reader& r, const std::string& key, const core::ParamSchema<Spec>& schema,
+                       Lookup lookup, const std::string& what, const std::string& known,
+                       Spec& out) {
   if (!r.has(key)) return r.accept(key);
-  const YAML::Node n = r.node()[key];
   const auto preset = [&](Reader& at, const std::string& k, const std::string& name) {
-    const std::optional<world::WalkRealismSpec> p = world::walkRealismPreset(name);
-    if (!p) at.fail("unknown walk realism '" + name + "' (known: ideal, realistic, or a map)", k);
+    const std::optional<Spec> p = lookup(name);
+    if (!p) at.fail("unknown " + what + " '" + name + "' (known: " + known + ", or a map)", k);
     return *p;
   };
-  if (n.IsScalar()) {
-    w = preset(r, key, r.required<std::string>(key));
+  if (r.node()[key].IsScalar()) {
+    out = preset(r, key, r.required<std::string>(key));
     return;
   }
   Reader m = r.child(key);
-  if (m.has("preset")) w = preset(m, "preset", m.required<std::string>("preset"));
+  if (m.has("preset")) out = preset(m, "preset", m.required<std::string>("preset"));
   m.accept("preset");
-  readParams(m, world::walkRealismParamSchema(), w, {"preset"});
+  readParams(m, schema, out, {"preset"});
 }
 
-/// `latency: none | realistic` or a map of latencyParamSchema keys, optionally starting from a
-/// `preset:`.
-void readLatency(Reader& r, world::LatencySpec& l) {
-  const std::string key = "latency";
-  if (!r.has(key)) return r.accept(key);
-  const YAML::Node n = r.node()[key];
-  const auto preset = [&](Reader& at, const std::string& k, const std::string& name) {
-    const std::optional<world::LatencySpec> p = world::latencyPreset(name);
-    if (!p) at.fail("unknown latency '" + name + "' (known: none, realistic, or a map)", k);
-    return *p;
-  };
-  if (n.IsScalar()) {
-    l = preset(r, key, r.required<std::string>(key));
-    return;
-  }
-  Reader m = r.child(key);
-  if (m.has("preset")) l = preset(m, "preset", m.required<std::string>("preset"));
-  m.accept("preset");
-  readParams(m, world::latencyParamSchema(), l, {"preset"});
+/// `camera:`, `walk_realism:` and `latency:` (issue 12's realism switches).
+void readRealism(Reader& r, world::WorldSpec& w) {
+  readPresetSection(r, "camera", world::cameraRealismParamSchema(), parseCameraPreset,
+                    "camera preset", "ideal, realistic", w.camera);
+  readPresetSection(r, "walk_realism", world::walkRealismParamSchema(), world::walkRealismPreset,
+                    "walk realism", "ideal, realistic", w.walk_realism);
+  readPresetSection(r, "latency", world::latencyParamSchema(), world::latencyPreset, "latency",
+                    "none, realistic", w.latency);
 }
 
 /// `fidelity: kinematic | dynamic` (architecture.md, "Fidelity tiers").
@@ -502,10 +473,7 @@ Scenario parseRoot(const YAML::Node& root, const std::string& file) {
     readParams(d, world::dynamicsParamSchema(), s.world.dynamics);
   }
   r.accept("dynamics");
-  if (r.has("camera")) s.world.camera = readCamera(r);
-  r.accept("camera");
-  readWalkRealism(r, s.world.walk_realism);
-  readLatency(r, s.world.latency);
+  readRealism(r, s.world);
   const std::vector<YAML::Node> movers = r.sequence("movers");
   if (movers.size() > kMaxMovers)
     r.fail("at most " + std::to_string(kMaxMovers) + " movers", "movers");
