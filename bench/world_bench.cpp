@@ -91,8 +91,12 @@ world::CameraRealismSpec realismArm(int arm) {
   const world::CameraRealismSpec all = world::realisticCamera();
   world::CameraRealismSpec c;  // ideal
   switch (arm) {
-    case 1: c.shading = true; break;
-    case 2: c.noise_std = all.noise_std; break;
+    case 1:
+      c.shading = true;
+      break;
+    case 2:
+      c.noise_std = all.noise_std;
+      break;
     case 3:
       c.exposure_std = all.exposure_std;
       c.white_balance_std = all.white_balance_std;
@@ -102,10 +106,17 @@ world::CameraRealismSpec realismArm(int arm) {
       c.distortion_k1 = all.distortion_k1;
       c.distortion_k2 = all.distortion_k2;
       break;
-    case 5: c.vignetting = all.vignetting; break;
-    case 6: c.motion_blur_exposure_s = all.motion_blur_exposure_s; break;
-    case 7: c = all; break;
-    default: break;
+    case 5:
+      c.vignetting = all.vignetting;
+      break;
+    case 6:
+      c.motion_blur_exposure_s = all.motion_blur_exposure_s;
+      break;
+    case 7:
+      c = all;
+      break;
+    default:
+      break;
   }
   return c;
 }

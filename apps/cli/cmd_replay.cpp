@@ -35,12 +35,15 @@ int replayRobot(const monitor::McapFile& f, int r, agents::VisionPipeline& visio
   const monitor::McapChannel* raw = f.channel(p + "/camera_raw");
   const monitor::McapChannel* pro = f.channel(p + "/proprioception");
   const monitor::McapChannel* tel = f.channel(p + "/telemetry");
-  if (!raw || !pro || !tel) throw core::ConfigError("replay: no " + p + " camera/joint/telemetry channels");
+  if (!raw || !pro || !tel)
+    throw core::ConfigError("replay: no " + p + " camera/joint/telemetry channels");
   std::vector<const monitor::McapMessage*> frames, joints;
   std::map<long long, nlohmann::json> live;  // frame sequence -> {contour, contour_state}
   for (const auto& m : f.messages) {
-    if (m.channel_id == raw->id) frames.push_back(&m);
-    else if (m.channel_id == pro->id) joints.push_back(&m);
+    if (m.channel_id == raw->id)
+      frames.push_back(&m);
+    else if (m.channel_id == pro->id)
+      joints.push_back(&m);
     else if (m.channel_id == tel->id) {
       nlohmann::json j = nlohmann::json::parse(m.data);
       if (j.value("frame_sequence", -1LL) >= 0) live[j["frame_sequence"].get<long long>()] = j;
@@ -63,10 +66,12 @@ int replayRobot(const monitor::McapFile& f, int r, agents::VisionPipeline& visio
     const auto& in = jo.at("intrinsics");
     frame.intrinsics = {in.at("fx").get<double>(), in.at("fy").get<double>(),
                         in.at("cx").get<double>(), in.at("cy").get<double>()};
-    if (!frame.wellFormed()) throw core::ConfigError("replay: " + p + ": malformed frame " + std::to_string(k));
+    if (!frame.wellFormed())
+      throw core::ConfigError("replay: " + p + ": malformed frame " + std::to_string(k));
     std::array<double, hal::kJointCount> q{};
     const auto& js = jo.at("joints");
-    for (int i = 0; i < hal::kJointCount && i < static_cast<int>(js.size()); ++i) q[i] = js[i].get<double>();
+    for (int i = 0; i < hal::kJointCount && i < static_cast<int>(js.size()); ++i)
+      q[i] = js[i].get<double>();
     vision.process(frame, q);
     const auto it = live.find(static_cast<long long>(frame.sequence));
     if (it == live.end()) continue;
@@ -76,11 +81,13 @@ int replayRobot(const monitor::McapFile& f, int r, agents::VisionPipeline& visio
                       it->second["contour_state"] == states;
     (same ? equal : differ)++;
     if (!same && differ <= 3)
-      std::fprintf(stderr, "turf: replay: %s frame %llu: contour differs from the live run\n", p.c_str(),
-                   static_cast<unsigned long long>(frame.sequence));
+      std::fprintf(stderr, "turf: replay: %s frame %llu: contour differs from the live run\n",
+                   p.c_str(), static_cast<unsigned long long>(frame.sequence));
   }
-  std::printf("replay %s: %zu frames through the pipeline, contours equal to the live run: %d, differ: %d\n",
-              p.c_str(), frames.size(), equal, differ);
+  std::printf(
+      "replay %s: %zu frames through the pipeline, contours equal to the live run: %d, differ: "
+      "%d\n",
+      p.c_str(), frames.size(), equal, differ);
   return differ;
 }
 
@@ -104,9 +111,12 @@ void replay(const ReplayArgs& a) {
     agents::VisionPipeline vision(c.vision, c.model.body);
     differ += replayRobot(f, r, vision);
   }
-  if (robots == 0) throw core::ConfigError("replay: " + a.file + " has no /robotN/camera_raw channel");
-  if (!f.complete) std::fprintf(stderr, "turf: replay: %s is truncated (no summary/footer)\n", a.file.c_str());
-  if (differ > 0) throw std::runtime_error(std::to_string(differ) + " contours differ from the live run");
+  if (robots == 0)
+    throw core::ConfigError("replay: " + a.file + " has no /robotN/camera_raw channel");
+  if (!f.complete)
+    std::fprintf(stderr, "turf: replay: %s is truncated (no summary/footer)\n", a.file.c_str());
+  if (differ > 0)
+    throw std::runtime_error(std::to_string(differ) + " contours differ from the live run");
 }
 
 }  // namespace
@@ -117,7 +127,8 @@ void addReplayCommand(CLI::App& app) {
       "replay",
       "Feed a recording's camera and joint streams back through the perception pipeline "
       "offline and compare the contours with the live run's.\nExample: turf replay out/run.mcap");
-  cmd->add_option("file", a->file, "Recording (turf run/match/hw run --record FILE.mcap)")->required();
+  cmd->add_option("file", a->file, "Recording (turf run/match/hw run --record FILE.mcap)")
+      ->required();
   cmd->add_option("scenario", a->scenario, "Scenario (default: the one the recording names)");
   cmd->add_option("--lut", a->lut, "Colour table (default: the recording's)");
   cmd->callback([a] { replay(*a); });

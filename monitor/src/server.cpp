@@ -3,6 +3,10 @@
 // shows the pattern), limits set through the runtime setters.
 #include "turf/monitor/server.hpp"
 
+// A table upload is 256 KiB whatever its Content-Type: curl's default for --data-binary is
+// application/x-www-form-urlencoded, whose body cpp-httplib caps at 8 KiB unless told otherwise
+// (the body is never parsed as a form here; the server's own 512 KiB cap applies to all).
+#define CPPHTTPLIB_FORM_URL_ENCODED_PAYLOAD_MAX_LENGTH (512 * 1024)
 #include <httplib.h>
 
 #include <chrono>

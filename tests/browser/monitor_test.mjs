@@ -115,6 +115,13 @@ try {
     check(r.status >= 400 && r.status < 500 && typeof j.error === "string", `request ${k % bad.length}: ${r.status} ${JSON.stringify(j)}`);
     counts[r.status] = (counts[r.status] || 0) + 1;
   }
+  // a good table goes in whatever Content-Type the client sends (curl's default is a form type)
+  const table = new Uint8Array(await (await fetch(url + "api/table?robot=0")).arrayBuffer());
+  check(table.length === 262144, `table download has ${table.length} bytes`);
+  for (const type of ["application/octet-stream", "application/x-www-form-urlencoded"]) {
+    const r = await fetch(url + "api/table?robot=0", { method: "POST", headers: { "Content-Type": type }, body: table });
+    check(r.status === 200, `a 262144-byte table sent as ${type} was refused: ${r.status} ${await r.text()}`);
+  }
   const t1 = (await state()).playback.sim_time_s;
   console.log(`monitor_test: 200 bad requests answered ${JSON.stringify(counts)}; simulation ran on ${t0.toFixed(2)} -> ${t1.toFixed(2)} s`);
   check(t1 > t0, "the simulation stopped during the request loop");

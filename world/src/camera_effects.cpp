@@ -33,8 +33,8 @@ TURF_PIXEL_LOOP void scaleAndAdd(std::uint8_t* p, const std::uint16_t* gain_q8,
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint16_t scaled = static_cast<std::uint16_t>(p[i] * gain_q8[i] + 128u) >> 8;
     const std::int16_t chroma = static_cast<std::int16_t>(i & 1u);
-    const std::int16_t v = static_cast<std::int16_t>(scaled + chroma * (128 - (gain_q8[i] >> 1)) +
-                                                     noise[i]);
+    const std::int16_t v =
+        static_cast<std::int16_t>(scaled + chroma * (128 - (gain_q8[i] >> 1)) + noise[i]);
     p[i] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
   }
 }
@@ -107,8 +107,8 @@ void CameraEffects::buildRemap() {
   double s = 1.0;
   const auto widen = [&](double u, double v) {
     const Eigen::Vector2d p = hal::undistortPixel(image_k_, u, v);
-    s = std::max({s, std::abs(p.x() - image_k_.cx_px) / half_w,
-                  std::abs(p.y() - image_k_.cy_px) / half_h});
+    s = std::max(
+        {s, std::abs(p.x() - image_k_.cx_px) / half_w, std::abs(p.y() - image_k_.cy_px) / half_h});
   };
   for (int u = 0; u < width_; ++u) {
     widen(u, 0);
@@ -124,12 +124,12 @@ void CameraEffects::buildRemap() {
   for (int v = 0; v < height_; ++v) {
     for (int u = 0; u < width_; ++u) {
       const Eigen::Vector2d p = hal::undistortPixel(image_k_, u, v);
-      const int ur = std::clamp(static_cast<int>(std::lround(image_k_.cx_px +
-                                                             (p.x() - image_k_.cx_px) / s)),
-                                0, width_ - 1);
-      const int vr = std::clamp(static_cast<int>(std::lround(image_k_.cy_px +
-                                                             (p.y() - image_k_.cy_px) / s)),
-                                0, height_ - 1);
+      const int ur =
+          std::clamp(static_cast<int>(std::lround(image_k_.cx_px + (p.x() - image_k_.cx_px) / s)),
+                     0, width_ - 1);
+      const int vr =
+          std::clamp(static_cast<int>(std::lround(image_k_.cy_px + (p.y() - image_k_.cy_px) / s)),
+                     0, height_ - 1);
       remap_[static_cast<std::size_t>(height_ - 1 - v) * width_ + u] =
           static_cast<std::uint32_t>((height_ - 1 - vr) * width_ + ur);
     }
@@ -159,8 +159,7 @@ void CameraEffects::buildVignette() {
 
 void CameraEffects::buildNoise(std::mt19937_64& rng) {
   // a frame reads noise_[offset, offset + frame bytes) with offset < 2^18: no wrap-around
-  noise_.assign((std::size_t{1} << kNoiseBits) + static_cast<std::size_t>(width_) * height_ * 2,
-                0);
+  noise_.assign((std::size_t{1} << kNoiseBits) + static_cast<std::size_t>(width_) * height_ * 2, 0);
   if (spec_.noise_std == 0.0) return;
   std::normal_distribution<double> normal(0.0, 1.0);
   for (std::size_t i = 0; i < noise_.size(); ++i) {

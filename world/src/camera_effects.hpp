@@ -57,8 +57,8 @@ class CameraEffects {
   /// The frame a camera delivers from the RGBA image rendered with beginFrame's gains (bottom
   /// row first, as GL reads it) with the camera at `camera_in_world`: YUYV, top row first.
   /// Advances the motion-blur pose and the noise stream.
-  std::vector<std::uint8_t> finishFrame(const std::uint8_t* rgba,
-                                        const hal::Pose3& camera_in_world, YuyvPacker& packer);
+  std::vector<std::uint8_t> finishFrame(const std::uint8_t* rgba, const hal::Pose3& camera_in_world,
+                                        YuyvPacker& packer);
   /// The same image without advancing any state and without blur (for saving frames).
   std::vector<std::uint8_t> preview(const std::uint8_t* rgba, YuyvPacker& packer) const;
   /// The lens remap alone of a bottom-up RGBA image (nearest pixel; for truth renders).
@@ -78,13 +78,13 @@ class CameraEffects {
   int height_ = 0;
   hal::CameraIntrinsics image_k_;
   hal::CameraIntrinsics render_k_;
-  std::vector<std::uint32_t> remap_;          // output pixel (bottom-up) -> source pixel
+  std::vector<std::uint32_t> remap_;        // output pixel (bottom-up) -> source pixel
   std::vector<std::uint16_t> vignette_q8_;  // per YUYV byte: 256 * (1 - fall-off)
-  std::vector<std::int8_t> noise_;         // YUYV-ordered noise, 2^18 + a frame's bytes
-  double log_gain_episode_ = 0.0;             // per-episode exposure error
-  double red_gain_ = 1.0;                     // per-episode white balance
+  std::vector<std::int8_t> noise_;          // YUYV-ordered noise, 2^18 + a frame's bytes
+  double log_gain_episode_ = 0.0;           // per-episode exposure error
+  double red_gain_ = 1.0;                   // per-episode white balance
   double blue_gain_ = 1.0;
-  double drift_ = 0.0;                        // auto-exposure wander (log gain)
+  double drift_ = 0.0;  // auto-exposure wander (log gain)
   double last_time_s_ = -1.0;
   double frame_dt_s_ = 0.0;  // time since the previous frame (for blur)
   hal::Pose3 last_camera_ = hal::Pose3::Identity();

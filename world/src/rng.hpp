@@ -12,9 +12,9 @@ namespace turf::world::detail {
 enum class RngPurpose : std::uint64_t {
   JointNoise = 1,
   ImuNoise = 2,
-  FootPlacement = 3,  ///< walk realism: per-step foot placement errors
-  TurnSlip = 4,       ///< walk realism: per-step turn slip noise
-  StepScale = 5,      ///< walk realism: the per-episode step-length scale
+  FootPlacement = 3,   ///< walk realism: per-step foot placement errors
+  TurnSlip = 4,        ///< walk realism: per-step turn slip noise
+  StepScale = 5,       ///< walk realism: the per-episode step-length scale
   CameraRealism = 10,  ///< camera realism: exposure, white balance, noise
 };
 
