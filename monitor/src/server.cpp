@@ -3,10 +3,6 @@
 // shows the pattern), limits set through the runtime setters.
 #include "turf/monitor/server.hpp"
 
-// A table upload is 256 KiB whatever its Content-Type: curl's default for --data-binary is
-// application/x-www-form-urlencoded, whose body cpp-httplib caps at 8 KiB unless told otherwise
-// (the body is never parsed as a form here; the server's own 512 KiB cap applies to all).
-#define CPPHTTPLIB_FORM_URL_ENCODED_PAYLOAD_MAX_LENGTH (512 * 1024)
 #include <httplib.h>
 
 #include <chrono>
@@ -517,14 +513,23 @@ void Monitor::start() {
         "application/octet-stream");
   });
 
-  s.Post("/api/table", [this, robotParam](const httplib::Request& req, httplib::Response& res) {
+  // A table upload is read through a content reader: a plain handler would let the library parse
+  // a body sent as application/x-www-form-urlencoded (curl's default for --data-binary) as a
+  // form, which the Debian build caps at 8 KiB (413) before the handler runs.
+  s.Post("/api/table", [this, robotParam](const httplib::Request& req, httplib::Response& res,
+                                          const httplib::ContentReader& reader) {
     const int robot = robotParam(req);
-    if (req.body.size() != perception::ColorTable::kSize)
+    std::string body;
+    reader([&body](const char* data, std::size_t length) {
+      body.append(data, length);
+      return body.size() <= kMaxBody;
+    });
+    if (body.size() != perception::ColorTable::kSize)
       throw BadRequest{422, "a colour table is exactly " +
                                 std::to_string(perception::ColorTable::kSize) + " bytes, got " +
-                                std::to_string(req.body.size())};
+                                std::to_string(body.size())};
     const perception::ColorTable t = perception::ColorTable::fromBytes(
-        {reinterpret_cast<const std::uint8_t*>(req.body.data()), req.body.size()}, "upload");
+        {reinterpret_cast<const std::uint8_t*>(body.data()), body.size()}, "upload");
     links_[static_cast<std::size_t>(robot)]->train([&](TableTrainer& tr) {
       tr.load(t);
       return 0;
