@@ -39,12 +39,17 @@ TURF_PIXEL_LOOP void scaleAndAdd(std::uint8_t* p, const std::uint16_t* gain_q8,
   }
 }
 
-/// out[u] = round((prefix[u + n] - prefix[u]) / n) for u < count: a box of n samples from
-/// running sums, via a Q16 reciprocal.
-TURF_PIXEL_LOOP void boxFromPrefix(int* out, const int* prefix, int n, int inv_q16,
-                                   std::size_t count) {
-  for (std::size_t u = 0; u < count; ++u)
-    out[u] = ((prefix[u + n] - prefix[u]) * inv_q16 + 32768) >> 16;
+/// next[v] = prev[v] + column[v] for v < n (one column of running sums over the rows).
+TURF_PIXEL_LOOP void addColumn(int* next, const int* prev, const std::uint8_t* column,
+                               std::size_t n) {
+  for (std::size_t v = 0; v < n; ++v) next[v] = prev[v] + column[v];
+}
+
+/// out[v] = round((hi[v] - lo[v]) / n) for v < count, via a Q16 reciprocal of the box width.
+TURF_PIXEL_LOOP void boxFromSums(std::uint8_t* out, const int* hi, const int* lo, int inv_q16,
+                                 std::size_t count) {
+  for (std::size_t v = 0; v < count; ++v)
+    out[v] = static_cast<std::uint8_t>(((hi[v] - lo[v]) * inv_q16 + 32768) >> 16);
 }
 
 /// sum[b] += add[b] - sub[b] over n bytes.
@@ -190,7 +195,7 @@ std::array<std::uint16_t, 3> CameraEffects::beginFrame(double time_s) {
 
 std::vector<std::uint8_t> CameraEffects::pack(const std::uint8_t* rgba, YuyvPacker& packer) const {
   if (remap_.empty()) return packer.packRgbaBottomUp(rgba, width_, height_);
-  return packer.packRgbaBottomUp(remap(rgba).data(), width_, height_);
+  return packer.packRgbaBottomUpRemapped(rgba, remap_.data(), width_, height_);
 }
 
 void CameraEffects::blur(std::vector<std::uint8_t>& yuyv, double shift_u_px,
@@ -201,21 +206,39 @@ void CameraEffects::blur(std::vector<std::uint8_t>& yuyv, double shift_u_px,
       std::min(kMaxBlurRadius_px, static_cast<int>(std::lround(std::abs(shift_v_px) / 2)));
   const std::size_t row_bytes = static_cast<std::size_t>(width_) * 2;
   if (ru >= 1) {
-    // luminance along each row: running sum over 2 ru + 1 samples, ends repeated
+    // luminance along each row, computed for all rows at once on the transposed Y plane
+    // (column u holds the rows' Y contiguously), so every pass runs over contiguous arrays:
+    // running sums over the padded columns (ends repeated ru times), then box = sum difference
     const int n = 2 * ru + 1;
     const int inv_q16 = (65536 + n / 2) / n;
-    // prefix[j] = sum of the first j padded samples (ends repeated ru times)
-    std::vector<int> prefix(static_cast<std::size_t>(width_ + 2 * ru + 1));
-    std::vector<int> box(static_cast<std::size_t>(width_));
-    for (int v = 0; v < height_; ++v) {
-      std::uint8_t* row = yuyv.data() + v * row_bytes;
-      int run = 0;
-      prefix[0] = 0;
-      for (int j = 0; j < ru; ++j) prefix[j + 1] = (run += row[0]);
-      for (int u = 0; u < width_; ++u) prefix[ru + u + 1] = (run += row[2 * u]);
-      for (int j = 0; j < ru; ++j) prefix[ru + width_ + j + 1] = (run += row[2 * (width_ - 1)]);
-      boxFromPrefix(box.data(), prefix.data(), n, inv_q16, static_cast<std::size_t>(width_));
-      for (int u = 0; u < width_; ++u) row[2 * u] = static_cast<std::uint8_t>(box[u]);
+    const std::size_t h = static_cast<std::size_t>(height_);
+    std::vector<std::uint8_t> columns(static_cast<std::size_t>(width_) * h);
+    // transposes in blocks of 16 rows: each column's 16 bytes land in one cache line
+    constexpr int kBlock = 16;
+    for (int v0 = 0; v0 < height_; v0 += kBlock) {
+      const int rows = std::min(kBlock, height_ - v0);
+      for (int u = 0; u < width_; ++u) {
+        std::uint8_t* col = columns.data() + u * h + v0;
+        const std::uint8_t* src = yuyv.data() + v0 * row_bytes + 2 * u;
+        for (int k = 0; k < rows; ++k) col[k] = src[k * row_bytes];
+      }
+    }
+    const int padded = width_ + 2 * ru;
+    std::vector<int> sums(static_cast<std::size_t>(padded + 1) * h, 0);
+    for (int j = 0; j < padded; ++j) {
+      const int u = std::clamp(j - ru, 0, width_ - 1);
+      addColumn(sums.data() + (j + 1) * h, sums.data() + j * h, columns.data() + u * h, h);
+    }
+    for (int u = 0; u < width_; ++u)
+      boxFromSums(columns.data() + u * h, sums.data() + (u + n) * h, sums.data() + u * h, inv_q16,
+                  h);
+    for (int v0 = 0; v0 < height_; v0 += kBlock) {
+      const int rows = std::min(kBlock, height_ - v0);
+      for (int u = 0; u < width_; ++u) {
+        const std::uint8_t* col = columns.data() + u * h + v0;
+        std::uint8_t* dst = yuyv.data() + v0 * row_bytes + 2 * u;
+        for (int k = 0; k < rows; ++k) dst[k * row_bytes] = col[k];
+      }
     }
   }
   if (rv >= 1) {

@@ -96,6 +96,12 @@ void Renderer::draw(const std::vector<Vertex>& v, int first, int count, RenderMo
 const std::vector<std::array<std::uint8_t, 4>>* Renderer::exposed(
     const std::vector<Vertex>& v, const std::array<std::uint16_t, 3>& gain_q8, int slot) {
   std::vector<std::array<std::uint8_t, 4>>& out = exposed_[static_cast<std::size_t>(slot)];
+  // the static meshes (slots 0, 1) keep their colours while the gains stay (the wander moves
+  // them by less than 1/256 between most frames); the dynamic mesh changes every tick
+  if (slot < 2 && out.size() == v.size() &&
+      exposed_gain_[static_cast<std::size_t>(slot)] == gain_q8)
+    return &out;
+  exposed_gain_[static_cast<std::size_t>(slot)] = gain_q8;
   out.resize(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
     for (int c = 0; c < 3; ++c) {

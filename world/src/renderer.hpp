@@ -69,6 +69,7 @@ class Renderer {
   std::vector<std::uint8_t> framebuffer_;  // RGBA, bottom row first (GL convention)
   std::vector<std::uint8_t> readback_;
   std::array<std::vector<std::array<std::uint8_t, 4>>, 3> exposed_;  // gained vertex colours
+  std::array<std::array<std::uint16_t, 3>, 3> exposed_gain_{};       // the gains they hold
   std::string name_;
 };
 

@@ -29,8 +29,8 @@ std::vector<std::uint8_t> YuyvPacker::packRgbaBottomUp(const std::uint8_t* rgba,
   return packRows(rgba + (height - 1) * stride, -stride, 4, width, height);
 }
 
-std::vector<std::uint8_t> YuyvPacker::packRows(const std::uint8_t* first_row,
-                                               std::ptrdiff_t row_step, int pixel_bytes, int width,
+template <class PixelAt>
+std::vector<std::uint8_t> YuyvPacker::packWith(PixelAt pixel_at, int pixel_bytes, int width,
                                                int height) {
   std::vector<std::uint8_t> out(static_cast<std::size_t>(width) * height * 2);
   // flat regions repeat the pixel before: reuse its conversion without touching the cache
@@ -48,11 +48,10 @@ std::vector<std::uint8_t> YuyvPacker::packRows(const std::uint8_t* first_row,
   std::uint64_t last_pair = ~std::uint64_t{0};
   std::uint8_t last_bytes[4] = {0, 0, 0, 0};
   for (int row = 0; row < height; ++row) {
-    const std::uint8_t* src = first_row + row * row_step;
     std::uint8_t* dst = out.data() + static_cast<std::size_t>(row) * width * 2;
     for (int col = 0; col + 1 < width; col += 2) {
-      const std::uint8_t* a_px = src + pixel_bytes * col;
-      const std::uint8_t* b_px = a_px + pixel_bytes;
+      const std::uint8_t* a_px = pixel_at(row, col);
+      const std::uint8_t* b_px = pixel_at(row, col + 1);
       const std::uint64_t pair = (std::uint64_t{a_px[0]} << 40) | (std::uint64_t{a_px[1]} << 32) |
                                  (std::uint64_t{a_px[2]} << 24) | (std::uint64_t{b_px[0]} << 16) |
                                  (std::uint64_t{b_px[1]} << 8) | b_px[2];
@@ -69,6 +68,24 @@ std::vector<std::uint8_t> YuyvPacker::packRows(const std::uint8_t* first_row,
     }
   }
   return out;
+}
+
+std::vector<std::uint8_t> YuyvPacker::packRows(const std::uint8_t* first_row,
+                                               std::ptrdiff_t row_step, int pixel_bytes, int width,
+                                               int height) {
+  return packWith([=](int row, int col) { return first_row + row * row_step + pixel_bytes * col; },
+                  pixel_bytes, width, height);
+}
+
+std::vector<std::uint8_t> YuyvPacker::packRgbaBottomUpRemapped(const std::uint8_t* rgba,
+                                                               const std::uint32_t* source,
+                                                               int width, int height) {
+  return packWith(
+      [=](int row, int col) {
+        const std::size_t out = static_cast<std::size_t>(height - 1 - row) * width + col;
+        return rgba + 4 * std::size_t{source[out]};
+      },
+      4, width, height);
 }
 
 }  // namespace turf::world::detail

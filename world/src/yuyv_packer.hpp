@@ -22,9 +22,16 @@ class YuyvPacker {
   /// Packs an RGBA image stored bottom row first (as GL reads it back; width even) into YUYV,
   /// top row first: the same bytes as pack() of the flipped RGB image.
   std::vector<std::uint8_t> packRgbaBottomUp(const std::uint8_t* rgba, int width, int height);
+  /// Packs the image whose bottom-up pixel p is pixel source[p] of the bottom-up RGBA `rgba`
+  /// (a lens remap), top row first: the same bytes as packRgbaBottomUp of the remapped image.
+  std::vector<std::uint8_t> packRgbaBottomUpRemapped(const std::uint8_t* rgba,
+                                                     const std::uint32_t* source, int width,
+                                                     int height);
 
  private:
   hal::Yuv yuv(std::uint8_t r, std::uint8_t g, std::uint8_t b);
+  template <class PixelAt>
+  std::vector<std::uint8_t> packWith(PixelAt pixel_at, int pixel_bytes, int width, int height);
   std::vector<std::uint8_t> packRows(const std::uint8_t* first_row, std::ptrdiff_t row_step,
                                      int pixel_bytes, int width, int height);
 
