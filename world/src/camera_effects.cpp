@@ -8,6 +8,7 @@
 #include <string>
 
 #include "turf/hal/lens.hpp"
+#include "turf/world/world_params.hpp"
 #include "yuyv_packer.hpp"
 
 namespace turf::world::detail {
@@ -64,32 +65,12 @@ TURF_PIXEL_LOOP void averageSums(std::uint8_t* out, const int* sum, int inv_q16,
     out[b] = static_cast<std::uint8_t>((sum[b] * inv_q16 + 32768) >> 16);
 }
 
-void checkRange(const char* field, double value, double lo, double hi) {
-  if (!(std::isfinite(value) && value >= lo && value <= hi)) {
-    throw std::invalid_argument(std::string("turf::world: camera.") + field + " = " +
-                                std::to_string(value) + " is out of range [" + std::to_string(lo) +
-                                ", " + std::to_string(hi) + "]");
-  }
-}
-
 }  // namespace
-
-void validate(const CameraRealismSpec& c) {
-  checkRange("noise_std", c.noise_std, 0.0, 20.0);
-  checkRange("exposure_std", c.exposure_std, 0.0, 0.5);
-  checkRange("white_balance_std", c.white_balance_std, 0.0, 0.3);
-  checkRange("exposure_drift_std", c.exposure_drift_std, 0.0, 0.3);
-  checkRange("exposure_drift_period_s", c.exposure_drift_period_s, 0.1, 1000.0);
-  checkRange("distortion_k1", c.distortion_k1, -0.4, 0.4);
-  checkRange("distortion_k2", c.distortion_k2, -0.2, 0.2);
-  checkRange("vignetting", c.vignetting, 0.0, 0.6);
-  checkRange("motion_blur_exposure_s", c.motion_blur_exposure_s, 0.0, 0.05);
-}
 
 CameraEffects::CameraEffects(const CameraRealismSpec& spec, const hal::CameraSpec& camera,
                              std::uint64_t seed)
     : spec_(spec), width_(camera.width), height_(camera.height), rng_(seed) {
-  validate(spec_);
+  checkRanges(spec_);
   image_k_ = camera.intrinsics;
   image_k_.k1 = spec_.distortion_k1;
   image_k_.k2 = spec_.distortion_k2;

@@ -34,9 +34,6 @@ namespace turf::world::detail {
 
 class YuyvPacker;
 
-/// Throws std::invalid_argument naming "camera.<field>" for a value outside its range.
-void validate(const CameraRealismSpec& spec);
-
 /// One robot's camera realism state: its per-episode errors, the exposure wander, the noise
 /// table and the last camera pose (for motion blur). Not thread-safe.
 class CameraEffects {

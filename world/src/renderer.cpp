@@ -116,13 +116,16 @@ const std::vector<std::array<std::uint8_t, 4>>* Renderer::exposed(
 void Renderer::render(const DrawScene& scene, const hal::Pose3& camera_in_world,
                       const hal::CameraIntrinsics& k, RenderMode mode,
                       std::vector<std::uint8_t>& rgb) {
-  const std::uint8_t* rgba = renderRgba(scene, camera_in_world, k, mode);
-  // flip to top row first, dropping alpha
-  rgb.resize(static_cast<std::size_t>(width_) * height_ * 3);
-  for (int row = 0; row < height_; ++row) {
-    const std::uint8_t* src = rgba + static_cast<std::size_t>(height_ - 1 - row) * width_ * 4;
-    std::uint8_t* dst = rgb.data() + static_cast<std::size_t>(row) * width_ * 3;
-    for (int col = 0; col < width_; ++col) {
+  rgbFromRgbaBottomUp(renderRgba(scene, camera_in_world, k, mode), width_, height_, rgb);
+}
+
+void rgbFromRgbaBottomUp(const std::uint8_t* rgba, int width, int height,
+                         std::vector<std::uint8_t>& rgb) {
+  rgb.resize(static_cast<std::size_t>(width) * height * 3);
+  for (int row = 0; row < height; ++row) {
+    const std::uint8_t* src = rgba + static_cast<std::size_t>(height - 1 - row) * width * 4;
+    std::uint8_t* dst = rgb.data() + static_cast<std::size_t>(row) * width * 3;
+    for (int col = 0; col < width; ++col) {
       dst[3 * col + 0] = src[4 * col + 0];
       dst[3 * col + 1] = src[4 * col + 1];
       dst[3 * col + 2] = src[4 * col + 2];
@@ -160,7 +163,9 @@ const std::uint8_t* Renderer::renderRgba(const DrawScene& scene, const hal::Pose
 
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
-  const bool gained = scene.colour_gain_q8 != nullptr && mode == RenderMode::Shaded;
+  constexpr std::array<std::uint16_t, 3> kUnitGains{256, 256, 256};
+  const bool gained = scene.colour_gain_q8 != nullptr && *scene.colour_gain_q8 != kUnitGains &&
+                      mode == RenderMode::Shaded;
   const auto colours = [&](const std::vector<Vertex>& v, int slot) {
     return gained ? exposed(v, *scene.colour_gain_q8, slot) : nullptr;
   };

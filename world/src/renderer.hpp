@@ -28,8 +28,8 @@ struct DrawScene {
   const std::vector<Vertex>* dynamic = nullptr;     ///< robots and ball, depth tested
   std::vector<std::pair<int, int>> dynamic_ranges;  ///< (first, count) ranges of `dynamic`
   /// Camera exposure and white balance as gains on the shaded colours (red, green, blue; 256 =
-  /// 1.0; null: none). A global gain commutes with the rasteriser's colour interpolation, so it
-  /// is applied to the vertex colours instead of to every pixel.
+  /// 1.0; null or all 256: none). A global gain commutes with the rasteriser's colour
+  /// interpolation, so it is applied to the vertex colours instead of to every pixel.
   const std::array<std::uint16_t, 3>* colour_gain_q8 = nullptr;
 };
 
@@ -72,6 +72,10 @@ class Renderer {
   std::array<std::array<std::uint16_t, 3>, 3> exposed_gain_{};       // the gains they hold
   std::string name_;
 };
+
+/// RGB image, top row first, from an RGBA image stored bottom row first (as GL reads it back).
+void rgbFromRgbaBottomUp(const std::uint8_t* rgba, int width, int height,
+                         std::vector<std::uint8_t>& rgb);
 
 /// Column-major GL projection matrix from pinhole intrinsics (pixel (0,0) = top-left centre).
 std::array<double, 16> projectionFromIntrinsics(const hal::CameraIntrinsics& k, int width,

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -26,6 +25,7 @@
 #include "scene.hpp"
 #include "sim_robot.hpp"
 #include "turf/hal/yuyv.hpp"
+#include "turf/world/world_params.hpp"
 #include "yuyv_packer.hpp"
 
 namespace turf::world {
@@ -61,11 +61,10 @@ std::array<hal::Link, hal::kLinkCount> linkDrawOrder() {
 
 /// Throws std::invalid_argument naming the field unless lo <= value <= hi (open ends when
 /// the flags say so).
-void checkRange(const char* field, double value, double lo, double hi, bool lo_open = false,
-                const char* section = "dynamics") {
+void checkRange(const char* field, double value, double lo, double hi, bool lo_open = false) {
   const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
   if (!ok) {
-    throw std::invalid_argument(std::string("turf::world: ") + section + "." + field + " = " +
+    throw std::invalid_argument(std::string("turf::world: dynamics.") + field + " = " +
                                 std::to_string(value) + " is out of range " +
                                 (lo_open ? "(" : "[") + std::to_string(lo) + ", " +
                                 std::to_string(hi) + "]");
@@ -84,22 +83,6 @@ void validate(const DynamicsSpec& d) {
   checkRange("coulomb_friction_nm", d.coulomb_friction_nm, 0.0, 1.0);
   checkRange("mass_scale", d.mass_scale, 0.0, 10.0, true);
   checkRange("out_of_world_m", d.out_of_world_m, 0.0, 1e4, true);
-}
-
-void validate(const WalkRealismSpec& w) {
-  constexpr const char* kSection = "walk_realism";
-  checkRange("foot_length_std_m", w.foot_length_std_m, 0.0, 0.05, false, kSection);
-  checkRange("foot_width_std_m", w.foot_width_std_m, 0.0, 0.05, false, kSection);
-  checkRange("foot_turn_std_rad", w.foot_turn_std_rad, 0.0, 20.0 * std::numbers::pi / 180.0, false,
-             kSection);
-  checkRange("step_scale_std", w.step_scale_std, 0.0, 0.5, false, kSection);
-  checkRange("turn_slip", w.turn_slip, 0.0, 1.0, false, kSection);
-  checkRange("turn_slip_std", w.turn_slip_std, 0.0, 0.5, false, kSection);
-}
-
-void validate(const LatencySpec& l) {
-  checkRange("camera_ticks", l.camera_ticks, 0.0, 100.0, false, "latency");
-  checkRange("servo_delay_s", l.servo_delay_s, 0.0, 1.0, false, "latency");
 }
 
 /// Bullet substeps per control tick: the spec's substeps, or the dynamics rate when a robot
@@ -165,10 +148,10 @@ struct World::Impl {
     if (!(spec.physics.control_dt_s > 0.0))
       throw std::invalid_argument("turf::world: control_dt_s must be > 0");
     validate(spec.dynamics);
-    detail::validate(spec.camera);
+    checkRanges(spec.camera);
+    checkRanges(spec.walk_realism);
+    checkRanges(spec.latency);
     if (spec.camera.shading) lighting = &detail::realisticLighting();
-    validate(spec.walk_realism);
-    validate(spec.latency);
     substeps = substepsPerTick(spec);
     solids = detail::staticSolids(spec);
     const hal::Kinematics kin(spec.model.body);
@@ -273,7 +256,7 @@ struct World::Impl {
     const hal::CameraSpec& cam = spec.model.camera;
     detail::DrawScene scene = sceneFor(i);
     const std::array<std::uint16_t, 3> gains = effects[i]->currentGains();
-    if (gains != std::array<std::uint16_t, 3>{256, 256, 256}) scene.colour_gain_q8 = &gains;
+    scene.colour_gain_q8 = &gains;
     const std::uint8_t* rgba =
         renderer->renderRgba(scene, bodies[i]->cameraInWorld(), renderIntrinsics(i), mode);
     if (mode == detail::RenderMode::Shaded) {
@@ -284,14 +267,7 @@ struct World::Impl {
       rgb_scratch = hal::yuyvToRgb(frame);
       return;
     }
-    const std::vector<std::uint8_t> truth = effects[i]->remap(rgba);
-    rgb_scratch.resize(static_cast<std::size_t>(cam.width) * cam.height * 3);
-    for (int row = 0; row < cam.height; ++row) {
-      const std::uint8_t* src =
-          truth.data() + static_cast<std::size_t>(cam.height - 1 - row) * cam.width * 4;
-      std::uint8_t* dst = rgb_scratch.data() + static_cast<std::size_t>(row) * cam.width * 3;
-      for (int col = 0; col < cam.width; ++col) std::memcpy(dst + 3 * col, src + 4 * col, 3);
-    }
+    detail::rgbFromRgbaBottomUp(effects[i]->remap(rgba).data(), cam.width, cam.height, rgb_scratch);
   }
 
   void renderDueCameras() {
@@ -307,7 +283,7 @@ struct World::Impl {
       std::array<std::uint16_t, 3> gains{256, 256, 256};
       if (!effects.empty()) {
         gains = effects[i]->beginFrame(time());
-        if (gains != std::array<std::uint16_t, 3>{256, 256, 256}) scene.colour_gain_q8 = &gains;
+        scene.colour_gain_q8 = &gains;
       }
       const std::uint8_t* rgba =
           renderer->renderRgba(scene, camera, renderIntrinsics(i), detail::RenderMode::Shaded);

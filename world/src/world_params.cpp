@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <numbers>
+#include <stdexcept>
 
 namespace turf::world {
 
@@ -209,6 +210,29 @@ std::optional<LatencySpec> latencyPreset(const std::string& name) {
   l.camera_ticks = 3;
   l.servo_delay_s = 0.008;
   return l;
+}
+
+namespace {
+
+template <class S>
+void checkBySchema(const core::ParamSchema<S>& schema, const S& value, const char* section) {
+  try {
+    schema.check(value, "turf::world", section);
+  } catch (const core::ConfigError& e) {
+    throw std::invalid_argument(e.what());
+  }
+}
+
+}  // namespace
+
+void checkRanges(const CameraRealismSpec& camera) {
+  checkBySchema(cameraRealismParamSchema(), camera, "camera");
+}
+void checkRanges(const WalkRealismSpec& walk) {
+  checkBySchema(walkRealismParamSchema(), walk, "walk_realism");
+}
+void checkRanges(const LatencySpec& latency) {
+  checkBySchema(latencyParamSchema(), latency, "latency");
 }
 
 }  // namespace turf::world

@@ -199,11 +199,13 @@ class ParamSchema {
     target = copy;
   }
   /// Throws ConfigError (prefixed by `origin`) for the first field of `value` out of its range:
-  /// for values composed in code rather than read.
-  void check(const S& value, const std::string& origin) const {
+  /// for values composed in code rather than read. The message names the key as
+  /// "<section>.<key>" when `section` is given.
+  void check(const S& value, const std::string& origin, const std::string& section = "") const {
     for (const auto& e : entries_) {
       if (!e.check(value)) {
-        ParamText t{e.info.key, e.get(value), origin, ""};
+        ParamText t{e.info.key, e.get(value), origin,
+                    section.empty() ? std::string() : section + "." + e.info.key};
         failRange(t, e.info);
       }
     }

@@ -19,6 +19,13 @@ const core::ParamSchema<PostSpec>& postParamSchema();
 const core::ParamSchema<BallSpec>& ballSpecParamSchema();
 /// `dynamics:` (the dynamic tier's physical parameters; ranges as World checks them).
 const core::ParamSchema<DynamicsSpec>& dynamicsParamSchema();
+/// Throw std::invalid_argument naming "<section>.<key>" (camera, walk_realism, latency) for the
+/// first field outside its declared range: World's constructor checks its spec with these, so
+/// the ranges are the schemas' below, written once.
+void checkRanges(const CameraRealismSpec& camera);
+void checkRanges(const WalkRealismSpec& walk);  ///< see checkRanges(const CameraRealismSpec&)
+void checkRanges(const LatencySpec& latency);   ///< see checkRanges(const CameraRealismSpec&)
+
 /// `camera:` (the head-camera realism switches; ranges as World checks them).
 const core::ParamSchema<CameraRealismSpec>& cameraRealismParamSchema();
 /// `physics:` (control_dt_s, substeps, noise, servo speed scale).
