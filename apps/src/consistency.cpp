@@ -135,18 +135,6 @@ ExperimentArm conditionArm(const std::string& name, const std::string& planner,
 
 using Path = std::vector<scenarios::PlanarPoint>;
 
-Path readPathFile(const fs::path& file) {
-  Path out;
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    double x = 0, y = 0;
-    if (std::sscanf(line.c_str(), "%lf,%lf", &x, &y) == 2) out.push_back({x, y});
-  }
-  return out;
-}
-
 double median(const std::vector<double>& v) {
   return bootstrapMedian(v, kBootstrapSeed).median;  // the experiment report's median
 }
@@ -267,8 +255,8 @@ std::vector<ConsistencyRow> consistencyRows(const ExperimentPlan& plan,
       const auto ideal = by_key.find({kIdealCondition, g.start, seed});
       const auto other = by_key.find({g.arm, g.start, seed});
       if (ideal == by_key.end() || other == by_key.end()) continue;
-      pairs.emplace_back(readPathFile(episodePathFile(dir, *ideal->second)),
-                         readPathFile(episodePathFile(dir, *other->second)));
+      pairs.emplace_back(readEpisodePath(episodePathFile(dir, *ideal->second)),
+                         readEpisodePath(episodePathFile(dir, *other->second)));
     }
     row.paths = agreement(pairs);
     out.push_back(std::move(row));

@@ -154,15 +154,25 @@ std::string groupHeader(bool cell) {
 
 // ---- paths plot -------------------------------------------------------------------------
 
-std::vector<cv::Point2d> readPath(const fs::path& file) {
-  std::vector<cv::Point2d> out;
+}  // namespace
+
+std::vector<scenarios::PlanarPoint> readEpisodePath(const fs::path& file) {
+  std::vector<scenarios::PlanarPoint> out;
   std::ifstream in(file);
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
     double x = 0, y = 0;
-    if (std::sscanf(line.c_str(), "%lf,%lf", &x, &y) == 2) out.emplace_back(x, y);
+    if (std::sscanf(line.c_str(), "%lf,%lf", &x, &y) == 2) out.push_back({x, y});
   }
+  return out;
+}
+
+namespace {
+
+std::vector<cv::Point2d> readPath(const fs::path& file) {
+  std::vector<cv::Point2d> out;
+  for (const scenarios::PlanarPoint& p : readEpisodePath(file)) out.emplace_back(p.x_m, p.y_m);
   return out;
 }
 

@@ -16,6 +16,7 @@
 
 #include "turf/apps/experiment_plan.hpp"
 #include "turf/apps/experiment_run.hpp"
+#include "turf/scenarios/trajectory_compare.hpp"
 
 namespace turf::apps {
 
@@ -115,6 +116,10 @@ std::string summaryJson(const ExperimentPlan& plan, const RunReport& report);
 std::string omplBenchmarkLog(const ExperimentPlan& plan, const std::vector<EpisodeRow>& rows,
                              const std::string& experiment, const std::string& host,
                              const std::string& date);
+
+/// The true path an episode saved at `file` (episodePathFile: a header, then x,y per line);
+/// empty when the file is missing.
+std::vector<scenarios::PlanarPoint> readEpisodePath(const std::filesystem::path& file);
 
 /// Writes dir/paths_LABEL_START.png: the true paths (read from episodePathFile(dir, row)) of
 /// every row of scenario `s` and `start`, one colour per arm of `plan`, over the scenario's
