@@ -2,6 +2,7 @@
 #include "camera_effects.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -27,30 +28,45 @@ constexpr int kMaxBlurRadius_px = 15;
 #endif
 
 /// YUYV bytes: out = clamp(c + (in - c) * gain / 256 + noise), c = 0 for Y (even bytes) and
-/// 128 for U, V (odd bytes), gain <= 256, over n bytes (n even). Written as (in * gain) / 256 -
-/// c * gain / 256 + c, so every term fits 16 bits (the vectoriser then uses 16-bit lanes).
-TURF_PIXEL_LOOP void scaleAndAdd(std::uint8_t* p, const std::uint16_t* gain_q8,
-                                 const std::int8_t* noise, std::size_t n) {
+/// 128 for U, V (odd bytes), gain = 256 - darkening <= 256, over n bytes. Written as
+/// (in * gain) / 256 + bias + noise with bias = c - c * gain / 256 from a table (0 for Y), so
+/// every term fits 16 bits and no lane depends on its parity (the vectoriser then uses 16-bit
+/// lanes without shuffles); both tables are bytes, to stream as little memory as possible.
+TURF_PIXEL_LOOP void scaleAndAdd(std::uint8_t* p, const std::uint8_t* darkening,
+                                 const std::uint8_t* bias, const std::int8_t* noise,
+                                 std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint16_t scaled = static_cast<std::uint16_t>(p[i] * gain_q8[i] + 128u) >> 8;
-    const std::int16_t chroma = static_cast<std::int16_t>(i & 1u);
-    const std::int16_t v =
-        static_cast<std::int16_t>(scaled + chroma * (128 - (gain_q8[i] >> 1)) + noise[i]);
+    const std::uint16_t gain = static_cast<std::uint16_t>(256u - darkening[i]);
+    const std::uint16_t scaled = static_cast<std::uint16_t>(p[i] * gain + 128u) >> 8;
+    const std::int16_t v = static_cast<std::int16_t>(scaled + bias[i] + noise[i]);
     p[i] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
   }
 }
 
-/// next[v] = prev[v] + column[v] for v < n (one column of running sums over the rows).
-TURF_PIXEL_LOOP void addColumn(int* next, const int* prev, const std::uint8_t* column,
-                               std::size_t n) {
-  for (std::size_t v = 0; v < n; ++v) next[v] = prev[v] + column[v];
+/// y[u] = the low byte of words[u] for u < n: the Y of a YUYV row read as little-endian 16-bit
+/// words (Y in the low byte, the chroma in the high byte).
+TURF_PIXEL_LOOP void lowBytes(std::uint16_t* y, const std::uint16_t* words, std::size_t n) {
+  for (std::size_t u = 0; u < n; ++u) y[u] = words[u] & 0xffu;
 }
 
-/// out[v] = round((hi[v] - lo[v]) / n) for v < count, via a Q16 reciprocal of the box width.
-TURF_PIXEL_LOOP void boxFromSums(std::uint8_t* out, const int* hi, const int* lo, int inv_q16,
-                                 std::size_t count) {
-  for (std::size_t v = 0; v < count; ++v)
-    out[v] = static_cast<std::uint8_t>(((hi[v] - lo[v]) * inv_q16 + 32768) >> 16);
+/// out[u] = a[u] + b[u] for u < n (the sums of two boxes side by side: one box twice as wide).
+TURF_PIXEL_LOOP void addBoxes(std::uint16_t* out, const std::uint16_t* a, const std::uint16_t* b,
+                              std::size_t n) {
+  for (std::size_t u = 0; u < n; ++u) out[u] = static_cast<std::uint16_t>(a[u] + b[u]);
+}
+
+/// sum[u] += box[u] for u < n.
+TURF_PIXEL_LOOP void addInto(std::uint16_t* sum, const std::uint16_t* box, std::size_t n) {
+  for (std::size_t u = 0; u < n; ++u) sum[u] = static_cast<std::uint16_t>(sum[u] + box[u]);
+}
+
+/// The low byte of words[u] becomes round(sum[u] / n) for a box of n pixels, via a Q16
+/// reciprocal; the high byte (the chroma) is kept.
+TURF_PIXEL_LOOP void replaceLowBytes(std::uint16_t* words, const std::uint16_t* sum,
+                                     std::uint32_t inv_q16, std::size_t n) {
+  for (std::size_t u = 0; u < n; ++u)
+    words[u] = static_cast<std::uint16_t>((words[u] & 0xff00u) |
+                                          ((sum[u] * inv_q16 + 32768u) >> 16));
 }
 
 /// sum[b] += add[b] - sub[b] over n bytes.
@@ -83,6 +99,14 @@ CameraEffects::CameraEffects(const CameraRealismSpec& spec, const hal::CameraSpe
   buildRemap();
   buildVignette();
   buildNoise(rng_);
+  if (spec_.motion_blur_exposure_s > 0.0) {  // the blur's scratch, kept across frames
+    const std::size_t w = static_cast<std::size_t>(width_);
+    box_levels_.assign(5 * (w + 2 * kMaxBlurRadius_px), 0);  // boxes 1 .. 16 wide
+    row_words_.assign(w, 0);
+    box_sum_.assign(w, 0);
+    kept_rows_.assign(static_cast<std::size_t>(2 * kMaxBlurRadius_px + 2) * w * 2, 0);
+    column_sums_.assign(w * 2, 0);
+  }
 }
 
 void CameraEffects::buildRemap() {
@@ -124,21 +148,25 @@ void CameraEffects::buildRemap() {
 
 void CameraEffects::buildVignette() {
   const std::size_t bytes = static_cast<std::size_t>(width_) * height_ * 2;
-  vignette_q8_.assign(bytes, 256);
+  darkening_.assign(bytes, 0);
+  bias_.assign(bytes, 0);
   if (spec_.vignetting == 0.0) return;
+  // the schema caps vignetting at 0.6: the gain stays above 100 / 256, its darkening a byte
   const double corner2 = image_k_.cx_px * image_k_.cx_px + image_k_.cy_px * image_k_.cy_px;
   for (int v = 0; v < height_; ++v) {
     for (int u = 0; u < width_; u += 2) {
-      const auto factor = [&](double uc) {
+      const auto gain = [&](double uc) {
         const double du = uc - image_k_.cx_px, dv = v - image_k_.cy_px;
         const double f = 1.0 - spec_.vignetting * (du * du + dv * dv) / corner2;
-        return static_cast<std::uint16_t>(std::lround(256.0 * std::max(f, 0.0)));
+        return static_cast<int>(std::lround(256.0 * std::max(f, 0.0)));
       };
       const std::size_t i = (static_cast<std::size_t>(v) * width_ + u) * 2;
-      vignette_q8_[i + 0] = factor(u);        // Y0
-      vignette_q8_[i + 1] = factor(u + 0.5);  // U of the pair
-      vignette_q8_[i + 2] = factor(u + 1);    // Y1
-      vignette_q8_[i + 3] = factor(u + 0.5);  // V of the pair
+      const int gains[4] = {gain(u), gain(u + 0.5), gain(u + 1), gain(u + 0.5)};  // Y0 U Y1 V
+      for (int k = 0; k < 4; ++k) {
+        darkening_[i + k] = static_cast<std::uint8_t>(std::clamp(256 - gains[k], 0, 255));
+        const int g = 256 - darkening_[i + k];
+        bias_[i + k] = static_cast<std::uint8_t>((k % 2 == 1) ? 128 - (g >> 1) : 0);
+      }
     }
   }
 }
@@ -179,82 +207,92 @@ std::vector<std::uint8_t> CameraEffects::pack(const std::uint8_t* rgba, YuyvPack
   return packer.packRgbaBottomUpRemapped(rgba, remap_.data(), width_, height_);
 }
 
-void CameraEffects::blur(std::vector<std::uint8_t>& yuyv, double shift_u_px,
-                         double shift_v_px) const {
+void CameraEffects::blur(std::vector<std::uint8_t>& yuyv, double shift_u_px, double shift_v_px) {
   const int ru =
       std::min(kMaxBlurRadius_px, static_cast<int>(std::lround(std::abs(shift_u_px) / 2)));
   const int rv =
       std::min(kMaxBlurRadius_px, static_cast<int>(std::lround(std::abs(shift_v_px) / 2)));
-  const std::size_t row_bytes = static_cast<std::size_t>(width_) * 2;
-  if (ru >= 1) {
-    // luminance along each row, computed for all rows at once on the transposed Y plane
-    // (column u holds the rows' Y contiguously), so every pass runs over contiguous arrays:
-    // running sums over the padded columns (ends repeated ru times), then box = sum difference
-    const int n = 2 * ru + 1;
-    const int inv_q16 = (65536 + n / 2) / n;
-    const std::size_t h = static_cast<std::size_t>(height_);
-    std::vector<std::uint8_t> columns(static_cast<std::size_t>(width_) * h);
-    // transposes in blocks of 16 rows: each column's 16 bytes land in one cache line
-    constexpr int kBlock = 16;
-    for (int v0 = 0; v0 < height_; v0 += kBlock) {
-      const int rows = std::min(kBlock, height_ - v0);
-      for (int u = 0; u < width_; ++u) {
-        std::uint8_t* col = columns.data() + u * h + v0;
-        const std::uint8_t* src = yuyv.data() + v0 * row_bytes + 2 * u;
-        for (int k = 0; k < rows; ++k) col[k] = src[k * row_bytes];
+  if (ru >= 1) blurRows(yuyv, ru);
+  if (rv >= 1) blurColumns(yuyv, rv);
+}
+
+void CameraEffects::blurRows(std::vector<std::uint8_t>& yuyv, int ru) {
+  // Luminance along each row, one row at a time in L1: the sums of boxes 1, 2, 4, 8, 16 pixels
+  // wide (each level the sum of two of the level below, side by side), then the box of
+  // n = 2 ru + 1 pixels as the sum of the levels of n's binary digits, placed end to end. Every
+  // pass runs over a contiguous array; sums of at most 31 bytes fit 16 bits. The row's ends are
+  // repeated ru times.
+  static_assert(std::endian::native == std::endian::little,
+                "the row blur reads YUYV as 16-bit words with Y in the low byte");
+  const int n = 2 * ru + 1;
+  const std::uint32_t inv_q16 = static_cast<std::uint32_t>((65536 + n / 2) / n);
+  int top = 0;  // the widest level used: 2^top <= n
+  while ((2 << top) <= n) ++top;
+  const std::size_t w = static_cast<std::size_t>(width_);
+  const std::size_t stride = w + 2 * kMaxBlurRadius_px;  // a level: pixels -ru .. w - 1 + ru
+  const auto level = [&](int k) { return box_levels_.data() + k * stride + kMaxBlurRadius_px; };
+  for (int v = 0; v < height_; ++v) {
+    std::uint8_t* row = yuyv.data() + static_cast<std::size_t>(v) * w * 2;
+    std::memcpy(row_words_.data(), row, w * 2);
+    std::uint16_t* y = level(0);
+    lowBytes(y, row_words_.data(), w);
+    for (int k = 1; k <= ru; ++k) {
+      y[-k] = y[0];
+      y[w - 1 + k] = y[w - 1];
+    }
+    for (int k = 1; k <= top; ++k) {  // level k at pixel i: pixels i .. i + 2^k - 1
+      const std::size_t count = w + 2 * ru - (std::size_t{1} << k) + 1;
+      addBoxes(level(k) - ru, level(k - 1) - ru, level(k - 1) - ru + (1 << (k - 1)), count);
+    }
+    int start = -ru;  // the box of pixel u: pixels u - ru .. u + ru
+    bool first = true;
+    for (int k = top; k >= 0; --k) {
+      if ((n & (1 << k)) == 0) continue;
+      if (first) {
+        std::memcpy(box_sum_.data(), level(k) + start, w * 2);
+        first = false;
+      } else {
+        addInto(box_sum_.data(), level(k) + start, w);
       }
+      start += 1 << k;
     }
-    const int padded = width_ + 2 * ru;
-    std::vector<int> sums(static_cast<std::size_t>(padded + 1) * h, 0);
-    for (int j = 0; j < padded; ++j) {
-      const int u = std::clamp(j - ru, 0, width_ - 1);
-      addColumn(sums.data() + (j + 1) * h, sums.data() + j * h, columns.data() + u * h, h);
-    }
-    for (int u = 0; u < width_; ++u)
-      boxFromSums(columns.data() + u * h, sums.data() + (u + n) * h, sums.data() + u * h, inv_q16,
-                  h);
-    for (int v0 = 0; v0 < height_; v0 += kBlock) {
-      const int rows = std::min(kBlock, height_ - v0);
-      for (int u = 0; u < width_; ++u) {
-        const std::uint8_t* col = columns.data() + u * h + v0;
-        std::uint8_t* dst = yuyv.data() + v0 * row_bytes + 2 * u;
-        for (int k = 0; k < rows; ++k) dst[k * row_bytes] = col[k];
-      }
-    }
+    replaceLowBytes(row_words_.data(), box_sum_.data(), inv_q16, w);
+    std::memcpy(row, row_words_.data(), w * 2);
   }
-  if (rv >= 1) {
-    // every byte along the columns: running sums of whole rows (vectorised), ends repeated
-    const int n = 2 * rv + 1;
-    const int inv_q16 = (65536 + n / 2) / n;
-    // the rows still needed unblurred: a ring of 2 rv + 2 rows (row v is overwritten after its
-    // sum is taken, and row v - rv is subtracted later)
-    const int ring = 2 * rv + 2;
-    std::vector<std::uint8_t> kept(static_cast<std::size_t>(ring) * row_bytes);
-    const auto keep = [&](int v) {
-      std::memcpy(kept.data() + static_cast<std::size_t>(v % ring) * row_bytes,
-                  yuyv.data() + static_cast<std::size_t>(v) * row_bytes, row_bytes);
-    };
-    for (int v = 0; v < std::min(height_, rv + 1); ++v) keep(v);
-    const auto rowAt = [&](int v) {
-      return kept.data() +
-             static_cast<std::size_t>(std::clamp(v, 0, height_ - 1) % ring) * row_bytes;
-    };
-    std::vector<int> sum(row_bytes, 0);
-    for (int k = -rv; k <= rv; ++k) {
-      const std::uint8_t* r = rowAt(k);
-      for (std::size_t b = 0; b < row_bytes; ++b) sum[b] += r[b];
-    }
-    for (int v = 0; v < height_; ++v) {
-      if (v + rv + 1 < height_) keep(v + rv + 1);
-      averageSums(yuyv.data() + v * row_bytes, sum.data(), inv_q16, row_bytes);
-      slideSums(sum.data(), rowAt(v + rv + 1), rowAt(v - rv), row_bytes);
-    }
+}
+
+void CameraEffects::blurColumns(std::vector<std::uint8_t>& yuyv, int rv) {
+  // every byte along the columns: running sums of whole rows (vectorised), ends repeated
+  const int n = 2 * rv + 1;
+  const int inv_q16 = (65536 + n / 2) / n;
+  const std::size_t row_bytes = static_cast<std::size_t>(width_) * 2;
+  // the rows still needed unblurred: a ring of 2 rv + 2 rows (row v is overwritten after its
+  // sum is taken, and row v - rv is subtracted later)
+  const int ring = 2 * rv + 2;
+  const auto keep = [&](int v) {
+    std::memcpy(kept_rows_.data() + static_cast<std::size_t>(v % ring) * row_bytes,
+                yuyv.data() + static_cast<std::size_t>(v) * row_bytes, row_bytes);
+  };
+  for (int v = 0; v < std::min(height_, rv + 1); ++v) keep(v);
+  const auto rowAt = [&](int v) {
+    return kept_rows_.data() +
+           static_cast<std::size_t>(std::clamp(v, 0, height_ - 1) % ring) * row_bytes;
+  };
+  std::fill(column_sums_.begin(), column_sums_.end(), 0);
+  for (int k = -rv; k <= rv; ++k) {
+    const std::uint8_t* r = rowAt(k);
+    for (std::size_t b = 0; b < row_bytes; ++b) column_sums_[b] += r[b];
+  }
+  for (int v = 0; v < height_; ++v) {
+    if (v + rv + 1 < height_) keep(v + rv + 1);
+    averageSums(yuyv.data() + v * row_bytes, column_sums_.data(), inv_q16, row_bytes);
+    slideSums(column_sums_.data(), rowAt(v + rv + 1), rowAt(v - rv), row_bytes);
   }
 }
 
 void CameraEffects::vignetteAndNoise(std::vector<std::uint8_t>& yuyv, std::uint32_t offset) const {
   if (spec_.vignetting == 0.0 && spec_.noise_std == 0.0) return;
-  scaleAndAdd(yuyv.data(), vignette_q8_.data(), noise_.data() + offset, yuyv.size());
+  scaleAndAdd(yuyv.data(), darkening_.data(), bias_.data(), noise_.data() + offset, yuyv.size());
 }
 
 std::vector<std::uint8_t> CameraEffects::finishFrame(const std::uint8_t* rgba,

@@ -67,7 +67,9 @@ class CameraEffects {
   void buildVignette();
   void buildNoise(std::mt19937_64& rng);
   std::vector<std::uint8_t> pack(const std::uint8_t* rgba, YuyvPacker& packer) const;
-  void blur(std::vector<std::uint8_t>& yuyv, double shift_u_px, double shift_v_px) const;
+  void blur(std::vector<std::uint8_t>& yuyv, double shift_u_px, double shift_v_px);
+  void blurRows(std::vector<std::uint8_t>& yuyv, int radius_px);
+  void blurColumns(std::vector<std::uint8_t>& yuyv, int radius_px);
   void vignetteAndNoise(std::vector<std::uint8_t>& yuyv, std::uint32_t offset) const;
 
   CameraRealismSpec spec_;
@@ -76,7 +78,13 @@ class CameraEffects {
   hal::CameraIntrinsics image_k_;
   hal::CameraIntrinsics render_k_;
   std::vector<std::uint32_t> remap_;        // output pixel (bottom-up) -> source pixel
-  std::vector<std::uint16_t> vignette_q8_;  // per YUYV byte: 256 * (1 - fall-off)
+  std::vector<std::uint8_t> darkening_;     // per YUYV byte: 256 - 256 * (1 - fall-off)
+  std::vector<std::uint8_t> bias_;          // per YUYV byte: chroma's 128 - 128 * gain
+  std::vector<std::uint16_t> box_levels_;   // row blur: sums of boxes 1, 2, 4, 8, 16 wide
+  std::vector<std::uint16_t> row_words_;    // row blur: the row as 16-bit words
+  std::vector<std::uint16_t> box_sum_;      // row blur: each pixel's box sum
+  std::vector<std::uint8_t> kept_rows_;     // column blur: the rows still needed unblurred
+  std::vector<int> column_sums_;            // column blur: running sums over the rows
   std::vector<std::int8_t> noise_;          // YUYV-ordered noise, 2^18 + a frame's bytes
   double log_gain_episode_ = 0.0;           // per-episode exposure error
   double red_gain_ = 1.0;                   // per-episode white balance
