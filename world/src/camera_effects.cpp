@@ -18,11 +18,12 @@ namespace {
 constexpr int kNoiseBits = 18;
 constexpr std::uint32_t kNoiseMask = (1u << kNoiseBits) - 1u;
 constexpr int kMaxBlurRadius_px = 15;
+constexpr int kBlurBlockRows = 8;  // rows per block of the row blur
 
 // The per-byte passes are compiled twice, for AVX2 and for the baseline x86-64, and the loader
 // picks the one the CPU runs (GCC function multi-versioning); both give the same bytes.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define TURF_PIXEL_LOOP __attribute__((target_clones("avx2", "default")))
+#define TURF_PIXEL_LOOP __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define TURF_PIXEL_LOOP
 #endif
@@ -43,9 +44,14 @@ TURF_PIXEL_LOOP void scaleAndAdd(std::uint8_t* p, const std::uint8_t* darkening,
   }
 }
 
-/// y[u] = the low byte of words[u] for u < n: the Y of a YUYV row read as little-endian 16-bit
-/// words (Y in the low byte, the chroma in the high byte).
-TURF_PIXEL_LOOP void lowBytes(std::uint16_t* y, const std::uint16_t* words, std::size_t n) {
+/// A YUYV byte pair read in place as one little-endian 16-bit word (Y in the low byte, the
+/// chroma in the high byte); may_alias lets it view the frame's bytes.
+using YuyvWord [[gnu::may_alias]] = std::uint16_t;
+static_assert(std::endian::native == std::endian::little,
+              "the row blur reads YUYV as 16-bit words with Y in the low byte");
+
+/// y[u] = the low byte of words[u] for u < n: the Y of a YUYV row.
+TURF_PIXEL_LOOP void lowBytes(std::uint16_t* y, const YuyvWord* words, std::size_t n) {
   for (std::size_t u = 0; u < n; ++u) y[u] = words[u] & 0xffu;
 }
 
@@ -62,7 +68,7 @@ TURF_PIXEL_LOOP void addInto(std::uint16_t* sum, const std::uint16_t* box, std::
 
 /// The low byte of words[u] becomes round(sum[u] / n) for a box of n pixels, via a Q16
 /// reciprocal; the high byte (the chroma) is kept.
-TURF_PIXEL_LOOP void replaceLowBytes(std::uint16_t* words, const std::uint16_t* sum,
+TURF_PIXEL_LOOP void replaceLowBytes(YuyvWord* words, const std::uint16_t* sum,
                                      std::uint32_t inv_q16, std::size_t n) {
   for (std::size_t u = 0; u < n; ++u)
     words[u] = static_cast<std::uint16_t>((words[u] & 0xff00u) |
@@ -101,9 +107,9 @@ CameraEffects::CameraEffects(const CameraRealismSpec& spec, const hal::CameraSpe
   buildNoise(rng_);
   if (spec_.motion_blur_exposure_s > 0.0) {  // the blur's scratch, kept across frames
     const std::size_t w = static_cast<std::size_t>(width_);
-    box_levels_.assign(5 * (w + 2 * kMaxBlurRadius_px), 0);  // boxes 1 .. 16 wide
-    row_words_.assign(w, 0);
-    box_sum_.assign(w, 0);
+    const std::size_t block = kBlurBlockRows * (w + 2 * kMaxBlurRadius_px);
+    box_levels_.assign(5 * block, 0);  // boxes 1 .. 16 wide
+    box_sum_.assign(block, 0);
     kept_rows_.assign(static_cast<std::size_t>(2 * kMaxBlurRadius_px + 2) * w * 2, 0);
     column_sums_.assign(w * 2, 0);
   }
@@ -217,47 +223,55 @@ void CameraEffects::blur(std::vector<std::uint8_t>& yuyv, double shift_u_px, dou
 }
 
 void CameraEffects::blurRows(std::vector<std::uint8_t>& yuyv, int ru) {
-  // Luminance along each row, one row at a time in L1: the sums of boxes 1, 2, 4, 8, 16 pixels
-  // wide (each level the sum of two of the level below, side by side), then the box of
-  // n = 2 ru + 1 pixels as the sum of the levels of n's binary digits, placed end to end. Every
-  // pass runs over a contiguous array; sums of at most 31 bytes fit 16 bits. The row's ends are
-  // repeated ru times.
-  static_assert(std::endian::native == std::endian::little,
-                "the row blur reads YUYV as 16-bit words with Y in the low byte");
+  // Luminance along each row: the sums of boxes 1, 2, 4, 8, 16 pixels wide (each level the sum
+  // of two of the level below, side by side), then the box of n = 2 ru + 1 pixels as the sum of
+  // the levels of n's binary digits, placed end to end. Rows go in blocks, each row padded by
+  // its ends repeated and the block's rows laid end to end, so every pass is one loop over a
+  // contiguous block (values between rows are computed and never used) and a pass reads what
+  // the pass before wrote a whole block earlier. Sums of at most 31 bytes fit 16 bits.
   const int n = 2 * ru + 1;
   const std::uint32_t inv_q16 = static_cast<std::uint32_t>((65536 + n / 2) / n);
   int top = 0;  // the widest level used: 2^top <= n
   while ((2 << top) <= n) ++top;
   const std::size_t w = static_cast<std::size_t>(width_);
-  const std::size_t stride = w + 2 * kMaxBlurRadius_px;  // a level: pixels -ru .. w - 1 + ru
-  const auto level = [&](int k) { return box_levels_.data() + k * stride + kMaxBlurRadius_px; };
-  for (int v = 0; v < height_; ++v) {
-    std::uint8_t* row = yuyv.data() + static_cast<std::size_t>(v) * w * 2;
-    std::memcpy(row_words_.data(), row, w * 2);
-    std::uint16_t* y = level(0);
-    lowBytes(y, row_words_.data(), w);
-    for (int k = 1; k <= ru; ++k) {
-      y[-k] = y[0];
-      y[w - 1 + k] = y[w - 1];
+  const std::size_t stride = w + 2 * kMaxBlurRadius_px;  // a row: pixels -15 .. w - 1 + 15
+  const std::size_t block = kBlurBlockRows * stride;
+  const auto level = [&](int k) { return box_levels_.data() + k * block; };
+  for (int v0 = 0; v0 < height_; v0 += kBlurBlockRows) {
+    const int rows = std::min(kBlurBlockRows, height_ - v0);
+    const auto words = [&](int r) {
+      return reinterpret_cast<YuyvWord*>(yuyv.data() + static_cast<std::size_t>(v0 + r) * w * 2);
+    };
+    for (int r = 0; r < rows; ++r) {
+      std::uint16_t* y = level(0) + r * stride + kMaxBlurRadius_px;
+      lowBytes(y, words(r), w);
+      for (int k = 1; k <= ru; ++k) {
+        y[-k] = y[0];
+        y[w - 1 + k] = y[w - 1];
+      }
     }
+    const std::size_t used = rows * stride;
     for (int k = 1; k <= top; ++k) {  // level k at pixel i: pixels i .. i + 2^k - 1
-      const std::size_t count = w + 2 * ru - (std::size_t{1} << k) + 1;
-      addBoxes(level(k) - ru, level(k - 1) - ru, level(k - 1) - ru + (1 << (k - 1)), count);
+      const std::size_t half = std::size_t{1} << (k - 1);
+      addBoxes(level(k), level(k - 1), level(k - 1) + half, used - half);
     }
-    int start = -ru;  // the box of pixel u: pixels u - ru .. u + ru
-    bool first = true;
+    // the box of pixel u: pixels u - ru .. u + ru; n is odd and at least 3, so two levels or more
+    const std::size_t first = kMaxBlurRadius_px, count = used - 2 * kMaxBlurRadius_px;
+    std::uint16_t* sum = box_sum_.data();
+    std::ptrdiff_t start = -ru;
+    int terms = 0;
+    const std::uint16_t* previous = nullptr;
     for (int k = top; k >= 0; --k) {
       if ((n & (1 << k)) == 0) continue;
-      if (first) {
-        std::memcpy(box_sum_.data(), level(k) + start, w * 2);
-        first = false;
-      } else {
-        addInto(box_sum_.data(), level(k) + start, w);
-      }
-      start += 1 << k;
+      const std::uint16_t* term = level(k) + first + start;
+      if (terms == 1) addBoxes(sum + first, previous, term, count);
+      if (terms >= 2) addInto(sum + first, term, count);
+      previous = term;
+      ++terms;
+      start += std::ptrdiff_t{1} << k;
     }
-    replaceLowBytes(row_words_.data(), box_sum_.data(), inv_q16, w);
-    std::memcpy(row, row_words_.data(), w * 2);
+    for (int r = 0; r < rows; ++r)
+      replaceLowBytes(words(r), sum + r * stride + kMaxBlurRadius_px, inv_q16, w);
   }
 }
 

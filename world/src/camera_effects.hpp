@@ -81,7 +81,6 @@ class CameraEffects {
   std::vector<std::uint8_t> darkening_;     // per YUYV byte: 256 - 256 * (1 - fall-off)
   std::vector<std::uint8_t> bias_;          // per YUYV byte: chroma's 128 - 128 * gain
   std::vector<std::uint16_t> box_levels_;   // row blur: sums of boxes 1, 2, 4, 8, 16 wide
-  std::vector<std::uint16_t> row_words_;    // row blur: the row as 16-bit words
   std::vector<std::uint16_t> box_sum_;      // row blur: each pixel's box sum
   std::vector<std::uint8_t> kept_rows_;     // column blur: the rows still needed unblurred
   std::vector<int> column_sums_;            // column blur: running sums over the rows

@@ -29,14 +29,12 @@ class YuyvPacker {
                                                      int height);
 
  private:
-  hal::Yuv yuv(std::uint8_t r, std::uint8_t g, std::uint8_t b);
-  template <class PixelAt>
-  std::vector<std::uint8_t> packWith(PixelAt pixel_at, int pixel_bytes, int width, int height);
-  std::vector<std::uint8_t> packRows(const std::uint8_t* first_row, std::ptrdiff_t row_step,
-                                     int pixel_bytes, int width, int height);
+  hal::Yuv yuv(std::uint32_t rgb);  // rgb = R | G << 8 | B << 16
+  template <class RgbAt>
+  std::vector<std::uint8_t> packWith(RgbAt rgb_at, int width, int height);
 
   struct Entry {
-    std::uint32_t key = 0;  ///< (rgb << 1) | 1; 0 = empty
+    std::uint32_t key = 0;  ///< (rgb << 1) | 1 (rgb = R | G << 8 | B << 16); 0 = empty
     hal::Yuv value{0, 0, 0};
   };
   static constexpr int kBits = 12;
