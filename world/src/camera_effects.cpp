@@ -20,8 +20,9 @@ constexpr std::uint32_t kNoiseMask = (1u << kNoiseBits) - 1u;
 constexpr int kMaxBlurRadius_px = 15;
 constexpr int kBlurBlockRows = 8;  // rows per block of the row blur
 
-// The per-byte passes are compiled twice, for AVX2 and for the baseline x86-64, and the loader
-// picks the one the CPU runs (GCC function multi-versioning); both give the same bytes.
+// The per-byte passes are compiled three times, for x86-64-v4 (AVX-512), for AVX2 and for the
+// baseline x86-64, and the loader picks the one the CPU runs (GCC function multi-versioning);
+// all give the same bytes (integer arithmetic only).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define TURF_PIXEL_LOOP __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
@@ -71,8 +72,8 @@ TURF_PIXEL_LOOP void addInto(std::uint16_t* sum, const std::uint16_t* box, std::
 TURF_PIXEL_LOOP void replaceLowBytes(YuyvWord* words, const std::uint16_t* sum,
                                      std::uint32_t inv_q16, std::size_t n) {
   for (std::size_t u = 0; u < n; ++u)
-    words[u] = static_cast<std::uint16_t>((words[u] & 0xff00u) |
-                                          ((sum[u] * inv_q16 + 32768u) >> 16));
+    words[u] =
+        static_cast<std::uint16_t>((words[u] & 0xff00u) | ((sum[u] * inv_q16 + 32768u) >> 16));
 }
 
 /// sum[b] += add[b] - sub[b] over n bytes.

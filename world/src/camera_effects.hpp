@@ -77,16 +77,16 @@ class CameraEffects {
   int height_ = 0;
   hal::CameraIntrinsics image_k_;
   hal::CameraIntrinsics render_k_;
-  std::vector<std::uint32_t> remap_;        // output pixel (bottom-up) -> source pixel
-  std::vector<std::uint8_t> darkening_;     // per YUYV byte: 256 - 256 * (1 - fall-off)
-  std::vector<std::uint8_t> bias_;          // per YUYV byte: chroma's 128 - 128 * gain
-  std::vector<std::uint16_t> box_levels_;   // row blur: sums of boxes 1, 2, 4, 8, 16 wide
-  std::vector<std::uint16_t> box_sum_;      // row blur: each pixel's box sum
-  std::vector<std::uint8_t> kept_rows_;     // column blur: the rows still needed unblurred
-  std::vector<int> column_sums_;            // column blur: running sums over the rows
-  std::vector<std::int8_t> noise_;          // YUYV-ordered noise, 2^18 + a frame's bytes
-  double log_gain_episode_ = 0.0;           // per-episode exposure error
-  double red_gain_ = 1.0;                   // per-episode white balance
+  std::vector<std::uint32_t> remap_;       // output pixel (bottom-up) -> source pixel
+  std::vector<std::uint8_t> darkening_;    // per YUYV byte: 256 - 256 * (1 - fall-off)
+  std::vector<std::uint8_t> bias_;         // per YUYV byte: chroma's 128 - 128 * gain
+  std::vector<std::uint16_t> box_levels_;  // row blur: sums of boxes 1, 2, 4, 8, 16 wide
+  std::vector<std::uint16_t> box_sum_;     // row blur: each pixel's box sum
+  std::vector<std::uint8_t> kept_rows_;    // column blur: the rows still needed unblurred
+  std::vector<int> column_sums_;           // column blur: running sums over the rows
+  std::vector<std::int8_t> noise_;         // YUYV-ordered noise, 2^18 + a frame's bytes
+  double log_gain_episode_ = 0.0;          // per-episode exposure error
+  double red_gain_ = 1.0;                  // per-episode white balance
   double blue_gain_ = 1.0;
   double drift_ = 0.0;  // auto-exposure wander (log gain)
   double last_time_s_ = -1.0;
