@@ -3,6 +3,7 @@
 // ground projection agree.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <optional>
@@ -169,6 +170,53 @@ TEST(CameraRealism, MotionBlurSmearsTheImageOnlyWhileTheHeadTurns) {
   const double turning_ideal = horizontalEdges(frameOf(CameraRealismSpec{}, 1, 0.35, 4.0, 46));
   const double turning_blur = horizontalEdges(frameOf(b, 1, 0.35, 4.0, 46));
   EXPECT_LT(turning_blur, 0.5 * turning_ideal);
+}
+
+TEST(CameraRealism, MotionBlurOfAPanIsABoxBlurOfTheSharpFrameAlongTheRows) {
+  // A pure pan turns the camera about an axis in its image's vertical plane: the blur is a box
+  // along the rows on the luminance, of some radius r (from the turn), with the row ends
+  // repeated, and leaves the chroma alone. Checked against a direct box sum of the sharp frame
+  // for every pixel (the delivered value is the box mean rounded to within 1 level).
+  CameraRealismSpec b;
+  b.motion_blur_exposure_s = 0.03;
+  for (const double pan_rate : {1.5, 4.0, 9.0}) {
+    SCOPED_TRACE(pan_rate);
+    const hal::CameraFrame sharp = frameOf(CameraRealismSpec{}, 1, 0.35, pan_rate, 46);
+    const hal::CameraFrame blurred = frameOf(b, 1, 0.35, pan_rate, 46);
+    ASSERT_EQ(sharp.yuyv.size(), blurred.yuyv.size());
+    for (std::size_t i = 1; i < sharp.yuyv.size(); i += 2)
+      ASSERT_EQ(sharp.yuyv[i], blurred.yuyv[i]) << "chroma byte " << i;
+    const int w = sharp.width, h = sharp.height;
+    const auto lumaOf = [&](const hal::CameraFrame& f) {
+      std::vector<int> y(static_cast<std::size_t>(w) * h);
+      for (int row = 0; row < h; ++row)
+        for (int c = 0; c < w; ++c)
+          y[static_cast<std::size_t>(row) * w + c] = hal::yuvAt(f, c, row).y;
+      return y;
+    };
+    const std::vector<int> ys = lumaOf(sharp), yb = lumaOf(blurred);
+    // the largest difference from the box of radius r (stops once above 1), and the exact pixels
+    const auto worst = [&](int r, int* exact) {
+      *exact = 0;
+      for (int row = 0; row < h; ++row)
+        for (int c = 0; c < w; ++c) {
+          int sum = 0;
+          for (int k = -r; k <= r; ++k)
+            sum += ys[static_cast<std::size_t>(row) * w + std::clamp(c + k, 0, w - 1)];
+          const int mean = static_cast<int>(std::lround(static_cast<double>(sum) / (2 * r + 1)));
+          const int d = std::abs(yb[static_cast<std::size_t>(row) * w + c] - mean);
+          if (d > 1) return d;
+          *exact += d == 0;
+        }
+      return 0;
+    };
+    int radius = -1, exact = 0;
+    for (int r = 1; r <= 15 && radius < 0; ++r)
+      if (worst(r, &exact) <= 1) radius = r;
+    ASSERT_GE(radius, 1) << "no box radius 1..15 reproduces the blurred frame";
+    EXPECT_GT(exact, 0.99 * w * h) << "radius " << radius;
+    EXPECT_NE(sharp.yuyv, blurred.yuyv);
+  }
 }
 
 TEST(CameraRealism, TheBarrelLensBendsTheImageAndTheTruthTheSameWay) {
